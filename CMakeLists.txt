@@ -1,0 +1,35 @@
+# Pipette: GLSL shaders run on the CPU by a SPIR-V interpreter inside a software rasterizer.
+cmake_minimum_required(VERSION 3.25)
+project(Pipette VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+# The interpreter's lane loops are written to be auto-vectorized; -O2 with
+# tree-vectorize (or -O3) is what makes structure-of-arrays pay off.
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g -ftree-vectorize -fno-math-errno")
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -fno-math-errno")
+
+find_package(glslang REQUIRED)
+find_package(SPIRV-Tools REQUIRED)
+find_package(SPIRV-Tools-opt REQUIRED)
+find_package(glm REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+find_package(GTest REQUIRED)
+
+# Includes are rooted at the repository root: #include "interpreter/module.hpp".
+include_directories(${CMAKE_SOURCE_DIR})
+
+add_subdirectory(interpreter)
+add_subdirectory(frontend)
+add_subdirectory(pipeline)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,76 @@
+// Per-run state for one module: the register file of kLanes invocations, uniform and image
+// bindings, and the entry point run in lockstep. One Batch per thread, reused across batches
+// of a draw: constants are broadcast once at construction and uniforms once per bind.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "interpreter/lanes.hpp"
+#include "interpreter/module.hpp"
+
+namespace pipette::interp {
+
+class DebugHook;  // interpreter/debug/hook.hpp
+
+struct RunResult {
+  bool ok = true;
+  std::string error;     // e.g. "instruction budget exhausted (runaway loop?)"
+  uint32_t sourceLine = 0;  // Module::lines index where it stopped
+};
+
+class Batch {
+ public:
+  explicit Batch(std::shared_ptr<const Module> module);
+  ~Batch();
+  Batch(const Batch&) = delete;
+  Batch& operator=(const Batch&) = delete;
+
+  const Module& module() const { return *module_; }
+
+  // Uniform (and storage/push-constant) data, in the layout of the module's decorations.
+  // Missing bytes read as zero. Unpacked into every lane now, so bind before run().
+  void bindBuffer(uint32_t set, uint32_t binding, std::span<const std::byte> bytes);
+  void bindImage(uint32_t set, uint32_t binding, uint32_t arrayIndex, const SampledImage* image);
+
+  // Direct access to register-file words: component c of lane l of the variable at `offset`
+  // is words(offset)[c*kLanes + l]. Used to fill inputs and read outputs.
+  uint32_t* words(uint32_t offset) { return regs_.data() + offset; }
+  float* floats(uint32_t offset) { return reinterpret_cast<float*>(regs_.data() + offset); }
+  const uint32_t* words(uint32_t offset) const { return regs_.data() + offset; }
+  const float* floats(uint32_t offset) const {
+    return reinterpret_cast<const float*>(regs_.data() + offset);
+  }
+
+  // Helper lanes (fragment quads): execute for derivatives, but their outputs are void.
+  void setHelperLanes(LaneMask helpers) { helpers_ = helpers; }
+  // Per-invocation instruction budget; exceeding it stops the run with an error.
+  void setInstructionBudget(uint64_t perInvocation) { budget_ = perInvocation; }
+  void setDebugHook(DebugHook* hook) { hook_ = hook; }
+
+  // Runs the entry point for `lanes`. Resets Output and Function memory to their initial
+  // values first; inputs must already be written.
+  RunResult run(LaneMask lanes);
+
+  // After run(): lanes that executed OpKill / OpTerminateInvocation or were demoted.
+  LaneMask discardedLanes() const { return discarded_; }
+
+  // Raw register file (debugger, tests).
+  std::span<const uint32_t> registerFile() const { return regs_; }
+
+ private:
+  friend class ExecState;
+  std::shared_ptr<const Module> module_;
+  std::vector<uint32_t> regs_;
+  std::vector<const SampledImage*> images_;
+  LaneMask helpers_ = 0;
+  LaneMask discarded_ = 0;
+  uint64_t budget_ = 1'000'000;
+  DebugHook* hook_ = nullptr;
+  std::unique_ptr<ExecState> state_;
+};
+
+}  // namespace pipette::interp

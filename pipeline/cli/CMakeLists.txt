@@ -1,0 +1,7 @@
+# The `pipette` command-line tool: main.cpp routes to one file per command.
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(pipette ${CLI_SOURCES})
+target_link_libraries(pipette PRIVATE pipette_frontend pipette_interpreter)
+if(TARGET pipette_pipeline)
+  target_link_libraries(pipette PRIVATE pipette_pipeline)
+endif()
