@@ -1,0 +1,78 @@
+// Colour targets, depth buffer and the framebuffer that groups them: storage, clears,
+// per-pixel load/store with the unorm8 conversion.
+#include "pipeline/framebuffer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pipette::pipeline {
+
+uint8_t toUnorm8(float value) {
+  // `!(value > 0)` also catches NaN, which GL leaves undefined; 0 keeps output deterministic.
+  if (!(value > 0.0f)) return 0;
+  if (value >= 1.0f) return 255;
+  return uint8_t(value * 255.0f + 0.5f);
+}
+
+ColorTarget::ColorTarget(uint32_t width, uint32_t height, ColorFormat format)
+    : width_(width), height_(height), format_(format) {
+  size_t n = size_t(width) * height * 4;
+  if (isUnorm())
+    bytes_.assign(n, 0);
+  else
+    floats_.assign(n, 0.0f);
+}
+
+void ColorTarget::clear(const glm::vec4& color) {
+  if (isUnorm()) {
+    uint8_t c[4] = {toUnorm8(color.r), toUnorm8(color.g), toUnorm8(color.b), toUnorm8(color.a)};
+    for (size_t i = 0; i < bytes_.size(); i += 4) std::copy(c, c + 4, bytes_.begin() + i);
+  } else {
+    for (size_t i = 0; i < floats_.size(); i += 4)
+      for (int c = 0; c < 4; ++c) floats_[i + c] = color[c];
+  }
+}
+
+glm::vec4 ColorTarget::loadPixel(uint32_t x, uint32_t y) const {
+  size_t i = index(x, y);
+  if (isUnorm())
+    return glm::vec4(bytes_[i], bytes_[i + 1], bytes_[i + 2], bytes_[i + 3]) / 255.0f;
+  return glm::vec4(floats_[i], floats_[i + 1], floats_[i + 2], floats_[i + 3]);
+}
+
+void ColorTarget::storePixel(uint32_t x, uint32_t y, const glm::vec4& color) {
+  size_t i = index(x, y);
+  for (int c = 0; c < 4; ++c) {
+    if (isUnorm())
+      bytes_[i + c] = toUnorm8(color[c]);
+    else
+      floats_[i + c] = color[c];
+  }
+}
+
+std::vector<uint8_t> ColorTarget::readRgba8() const {
+  if (isUnorm()) return bytes_;
+  std::vector<uint8_t> out(floats_.size());
+  std::transform(floats_.begin(), floats_.end(), out.begin(), toUnorm8);
+  return out;
+}
+
+DepthBuffer::DepthBuffer(uint32_t width, uint32_t height)
+    : width_(width), height_(height), depth_(size_t(width) * height, 1.0f) {}
+
+void DepthBuffer::clear(float depth) { std::fill(depth_.begin(), depth_.end(), std::clamp(depth, 0.0f, 1.0f)); }
+
+Framebuffer::Framebuffer(const FramebufferDesc& desc) : width_(desc.width), height_(desc.height) {
+  for (ColorFormat f : desc.colorFormats) colors_.emplace_back(width_, height_, f);
+  if (desc.hasDepth) depth_.emplace(width_, height_);
+}
+
+void Framebuffer::clearColor(const glm::vec4& color) {
+  for (ColorTarget& t : colors_) t.clear(color);
+}
+
+void Framebuffer::clearDepth(float depth) {
+  if (depth_) depth_->clear(depth);
+}
+
+}  // namespace pipette::pipeline
