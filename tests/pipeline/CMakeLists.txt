@@ -3,3 +3,4 @@ pipette_add_test(pipeline_state_test SOURCES state_test.cpp LIBS pipette_pipelin
 pipette_add_test(pipeline_framebuffer_test SOURCES framebuffer_test.cpp LIBS pipette_pipeline)
 pipette_add_test(pipeline_image_io_test SOURCES image_io_test.cpp LIBS pipette_pipeline)
 pipette_add_test(pipeline_mesh_test SOURCES mesh_test.cpp LIBS pipette_pipeline)
+pipette_add_test(pipeline_clipper_test SOURCES clipper_test.cpp LIBS pipette_pipeline)
