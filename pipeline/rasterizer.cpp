@@ -1,0 +1,75 @@
+// Tile binning and quad traversal. Inside a tile, a triangle's edge functions are evaluated
+// at the centre of each quad's lane 0 and stepped: one pixel right adds a * 256, one up adds
+// b * 256 (E is affine), so the inner loop is integer additions and sign tests.
+#include "pipeline/rasterizer.hpp"
+
+#include <algorithm>
+
+namespace pipette::pipeline {
+
+Rasterizer::Rasterizer(uint32_t width, uint32_t height)
+    : width_(width),
+      height_(height),
+      tilesX_((width + kTileSize - 1) / kTileSize),
+      tilesY_((height + kTileSize - 1) / kTileSize),
+      bins_(size_t(tilesX_) * tilesY_) {}
+
+void Rasterizer::binTriangles(std::span<const SetupTriangle> triangles) {
+  for (std::vector<uint32_t>& bin : bins_) bin.clear();
+  for (uint32_t i = 0; i < triangles.size(); ++i) {
+    const SetupTriangle& t = triangles[i];
+    int32_t tx0 = std::max(t.minX, 0) / kTileSize, ty0 = std::max(t.minY, 0) / kTileSize;
+    int32_t tx1 = std::min(t.maxX / kTileSize, int32_t(tilesX_) - 1);
+    int32_t ty1 = std::min(t.maxY / kTileSize, int32_t(tilesY_) - 1);
+    for (int32_t ty = ty0; ty <= ty1; ++ty)
+      for (int32_t tx = tx0; tx <= tx1; ++tx) bins_[size_t(ty) * tilesX_ + tx].push_back(i);
+  }
+}
+
+void Rasterizer::rasterizeTriangle(const SetupTriangle& t, uint32_t index, int32_t x0, int32_t y0, int32_t x1,
+                                   int32_t y1, std::vector<Quad>& out) const {
+  // x0..x1, y0..y1: the pixels of the triangle's box inside this tile. Quads start even.
+  const int64_t half = kSubPixelScale / 2;
+  int32_t qx0 = x0 & ~1, qy0 = y0 & ~1;
+  int64_t stepX[3], stepY[3], row[3];
+  for (int e = 0; e < 3; ++e) {
+    stepX[e] = t.edges[e].a * kSubPixelScale;
+    stepY[e] = t.edges[e].b * kSubPixelScale;
+    row[e] = t.edges[e].at(int64_t(qx0) * kSubPixelScale + half, int64_t(qy0) * kSubPixelScale + half);
+  }
+  for (int32_t qy = qy0; qy <= y1; qy += 2) {
+    int64_t e0 = row[0], e1 = row[1], e2 = row[2];
+    for (int32_t qx = qx0; qx <= x1; qx += 2) {
+      uint8_t coverage = 0;
+      for (uint32_t lane = 0; lane < 4; ++lane) {
+        int64_t ox = lane & 1u, oy = lane >> 1;
+        int32_t px = qx + int32_t(ox), py = qy + int32_t(oy);
+        bool inside = (e0 + ox * stepX[0] + oy * stepY[0]) >= 0 && (e1 + ox * stepX[1] + oy * stepY[1]) >= 0 &&
+                      (e2 + ox * stepX[2] + oy * stepY[2]) >= 0;
+        // The box test keeps coverage inside the scissor the box was clamped to.
+        if (inside && px >= x0 && px <= x1 && py >= y0 && py <= y1) coverage |= uint8_t(1u << lane);
+      }
+      if (coverage) out.push_back({qx, qy, index, coverage});
+      e0 += 2 * stepX[0], e1 += 2 * stepX[1], e2 += 2 * stepX[2];
+    }
+    for (int e = 0; e < 3; ++e) row[e] += 2 * stepY[e];
+  }
+}
+
+void Rasterizer::rasterizeTile(uint32_t tile, std::span<const SetupTriangle> triangles, std::vector<Quad>& out) const {
+  int32_t tileX0 = int32_t(tile % tilesX_) * kTileSize, tileY0 = int32_t(tile / tilesX_) * kTileSize;
+  int32_t tileX1 = std::min(tileX0 + kTileSize, int32_t(width_)) - 1;
+  int32_t tileY1 = std::min(tileY0 + kTileSize, int32_t(height_)) - 1;
+  for (uint32_t index : bins_[tile]) {
+    const SetupTriangle& t = triangles[index];
+    int32_t x0 = std::max(t.minX, tileX0), y0 = std::max(t.minY, tileY0);
+    int32_t x1 = std::min(t.maxX, tileX1), y1 = std::min(t.maxY, tileY1);
+    if (x0 <= x1 && y0 <= y1) rasterizeTriangle(t, index, x0, y0, x1, y1, out);
+  }
+}
+
+void Rasterizer::rasterizeAll(std::span<const SetupTriangle> triangles, std::vector<Quad>& out) const {
+  for (uint32_t tile = 0; tile < tileCount(); ++tile) rasterizeTile(tile, triangles, out);
+}
+
+}  // namespace pipette::pipeline

@@ -1,0 +1,47 @@
+// Coverage: bins set-up triangles into screen tiles, then walks each tile's triangles in
+// submission order and emits 2x2 quads with a 4-bit coverage mask. Tiles own disjoint pixels,
+// so they can run on any number of threads with identical results.
+#pragma once
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "pipeline/triangle_setup.hpp"
+
+namespace pipette::pipeline {
+
+// A 2x2 quad at (x, y), both even; coverage bit i is lane i (0 1 / 2 3, lanes 2, 3 at y + 1).
+// Lanes not covered are helper lanes when the quad is shaded.
+struct Quad {
+  int32_t x = 0, y = 0;
+  uint32_t triangle = 0;  // index into the span given to the rasterizer
+  uint8_t coverage = 0;
+};
+
+class Rasterizer {
+ public:
+  static constexpr int32_t kTileSize = 64;  // pixels; even, so quads never straddle tiles
+
+  Rasterizer(uint32_t width, uint32_t height);
+
+  uint32_t tilesX() const { return tilesX_; }
+  uint32_t tilesY() const { return tilesY_; }
+  uint32_t tileCount() const { return tilesX_ * tilesY_; }
+
+  // Records, for every tile, the triangles whose bounding box touches it, in order.
+  void binTriangles(std::span<const SetupTriangle> triangles);
+  // Appends the quads of tile `tile` to `out`: triangle by triangle in binning order, then
+  // quad rows bottom to top, left to right. `triangles` must be the span that was binned.
+  void rasterizeTile(uint32_t tile, std::span<const SetupTriangle> triangles, std::vector<Quad>& out) const;
+  // Every tile in order (single thread): tile rows bottom to top, tiles left to right.
+  void rasterizeAll(std::span<const SetupTriangle> triangles, std::vector<Quad>& out) const;
+
+ private:
+  void rasterizeTriangle(const SetupTriangle& t, uint32_t index, int32_t x0, int32_t y0, int32_t x1, int32_t y1,
+                         std::vector<Quad>& out) const;
+
+  uint32_t width_, height_, tilesX_, tilesY_;
+  std::vector<std::vector<uint32_t>> bins_;
+};
+
+}  // namespace pipette::pipeline
