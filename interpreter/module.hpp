@@ -52,6 +52,10 @@ struct InterfaceVariable {
   uint32_t typeId = 0;
   uint32_t words = 0;
   uint32_t memoryOffset = 0;
+  // Locations this variable occupies: arrays and matrices take one location per element or
+  // column, each `words` wide, starting at memoryOffset + firstWord*kLanes.
+  struct Slot { int32_t location; uint32_t firstWord; uint32_t words; };
+  std::vector<Slot> slots;
 };
 
 // A Uniform/StorageBuffer/PushConstant variable: the host supplies bytes in the layout the
@@ -158,6 +162,9 @@ class Module {
   // Constants and the initial contents of variables, broadcast into every lane at batch setup.
   struct Init { uint32_t reg; std::vector<uint32_t> words; };
   std::vector<Init> initialValues;
+  // Reset before every run, so no value leaks from one batch to the next (decision 7):
+  // outputs and function-local memory to zero, private variables to their initializers.
+  std::vector<Init> perRunInit;
 
   bool writesFragDepth = false;
   bool usesDiscard = false;

@@ -1,0 +1,81 @@
+// Internal to the interpreter: the passes of decodeModule() and the state they share.
+// decode.cpp: instruction split, header, driver. decode_types.cpp: types and constants.
+// decode_variables.cpp: global variables, interface lists, buffer layouts.
+// decode_functions.cpp: function bodies, block order, terminators and phis.
+#pragma once
+#include <memory>
+#include <span>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "interpreter/decoder.hpp"
+
+namespace pipette::interp {
+
+class ModuleDecoder {
+ public:
+  ModuleDecoder() : module_(std::make_unique<Module>()), d_(*module_) {}
+  DecodeResult run(std::span<const uint32_t> words);
+
+ private:
+  bool splitInstructions(std::span<const uint32_t> words);
+  void decodeHeaderInstruction(const RawInstruction& ri);
+  uint32_t fileIndex(uint32_t stringId);
+  uint32_t lineIndex(uint32_t file, uint32_t line, uint32_t column);
+
+  // decode_types.cpp
+  void decodeTypeOrConstant(const RawInstruction& ri);
+  void decodeType(const RawInstruction& ri);
+  void decodeConstant(const RawInstruction& ri);
+  void finishStruct(uint32_t id);
+
+  // decode_variables.cpp
+  void decodeGlobalVariable(const RawInstruction& ri);
+  void addInterfaceVariable(uint32_t varId, uint32_t offset, bool output);
+  void addBufferVariable(uint32_t varId, uint32_t offset, uint32_t storageClass);
+  void addImageVariable(uint32_t varId, uint32_t offset);
+  void layoutCopies(uint32_t typeId, uint32_t byteOffset, uint32_t word, uint32_t matrixStride,
+                    bool rowMajor, BufferVariable& out);
+  void finishInterface();
+
+  // decode_functions.cpp
+  void decodeFunctions(std::span<const RawInstruction> body);
+  struct RawBlock {
+    uint32_t label = 0;
+    std::vector<const RawInstruction*> instructions;  // after OpLabel, including terminator
+    uint32_t mergeLabel = 0, continueLabel = 0;
+    std::vector<uint32_t> successors;
+  };
+  struct RawFunction {
+    uint32_t id = 0, resultType = 0;
+    std::vector<const RawInstruction*> parameters;
+    std::vector<RawBlock> blocks;
+  };
+  std::vector<RawFunction> splitFunctions(std::span<const RawInstruction> body);
+  void declareFunction(const RawFunction& rf);
+  std::vector<uint32_t> structuredOrder(const RawFunction& rf);
+  void lowerFunction(const RawFunction& rf, uint32_t functionIndex);
+  void collectPhis(const RawFunction& rf);
+  void lowerInstruction(const RawInstruction& ri);
+  void lowerTerminator(const RawBlock& block, const RawInstruction& ri);
+  uint32_t edgeCopies(uint32_t fromLabel, uint32_t toLabel);
+  void checkRecursion();
+
+  std::unique_ptr<Module> module_;
+  Decoder d_;
+  std::vector<RawInstruction> raw_;
+  bool entryFound_ = false;
+  uint32_t entryId_ = 0;
+  std::vector<uint32_t> entryInterface_;
+  std::unordered_map<uint32_t, std::string> stringById_;
+  std::unordered_map<uint32_t, uint32_t> fileIndexByString_;
+  std::unordered_map<uint64_t, uint32_t> lineIndexByKey_;
+  // Phi copies per CFG edge, keyed by (from label << 32 | to label), before placement.
+  std::unordered_map<uint64_t, std::vector<PhiCopy>> pendingEdges_;
+  std::vector<std::vector<uint32_t>> callees_;  // per function index
+};
+
+std::string capabilityName(uint32_t capability);
+
+}  // namespace pipette::interp

@@ -1,0 +1,107 @@
+// Per-run execution state shared by the executor and the opcode handlers: the register
+// file, the current lane masks, and the lane loops that honour them. Handlers compute every
+// lane; when lanes have diverged, results are blended so that lanes waiting elsewhere keep
+// their values (design decision 4).
+#pragma once
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "interpreter/lanes.hpp"
+#include "interpreter/module.hpp"
+
+namespace pipette::interp {
+
+class DebugHook;
+
+class ExecState {
+ public:
+  const Module* module = nullptr;
+  uint32_t* regs = nullptr;
+  const SampledImage* const* images = nullptr;
+  uint32_t imageCount = 0;
+
+  LaneMask active = 0;     // lanes executing the current block
+  LaneMask running = 0;    // lanes still inside the current function
+  LaneMask alive = 0;      // lanes not discarded (OpKill)
+  LaneMask helpers = 0;    // helper lanes: execute, but write nothing visible
+  LaneMask demoted = 0;    // lanes demoted to helpers by OpDemoteToHelperInvocation
+  bool divergent = false;  // active != running: results must be blended
+  alignas(64) uint32_t select[kLanes] = {};  // ~0u for active lanes, 0 otherwise
+
+  uint64_t executed = 0;   // instructions executed by this batch (lockstep: ~per invocation)
+  uint64_t budget = 0;
+  bool failed = false;
+  std::string error;
+  uint32_t errorLine = 0;
+  uint32_t callDepth = 0;
+  DebugHook* hook = nullptr;
+
+  template <class T>
+  T* reg(uint32_t offset) {
+    return reinterpret_cast<T*>(regs + offset);
+  }
+  template <class T>
+  const T* creg(uint32_t offset) const {
+    return reinterpret_cast<const T*>(regs + offset);
+  }
+
+  void setActive(LaneMask mask) {
+    active = mask;
+    divergent = (mask != running);
+    for (uint32_t l = 0; l < kLanes; ++l) select[l] = laneIn(mask, l) ? ~0u : 0u;
+  }
+
+  void fail(std::string message, uint32_t line) {
+    if (failed) return;
+    failed = true;
+    error = std::move(message);
+    errorLine = line;
+  }
+};
+
+// dst[c][l] = f(c, l) for n components, honouring divergence. T is a 32-bit type.
+template <class T, class F>
+inline void writeLanes(ExecState& s, uint32_t dstOffset, uint32_t n, F&& f) {
+  T* __restrict d = s.reg<T>(dstOffset);
+  if (!s.divergent) {
+    for (uint32_t c = 0; c < n; ++c)
+      for (uint32_t l = 0; l < kLanes; ++l) d[c * kLanes + l] = f(c, l);
+  } else {
+    for (uint32_t c = 0; c < n; ++c)
+      for (uint32_t l = 0; l < kLanes; ++l) {
+        T v = f(c, l);
+        uint32_t bits, old;
+        std::memcpy(&bits, &v, 4);
+        std::memcpy(&old, &d[c * kLanes + l], 4);
+        bits = (bits & s.select[l]) | (old & ~s.select[l]);
+        std::memcpy(&d[c * kLanes + l], &bits, 4);
+      }
+  }
+}
+
+// Copies n components of all lanes from src to dst, honouring divergence.
+inline void copyLanes(ExecState& s, uint32_t dst, uint32_t src, uint32_t n) {
+  const uint32_t* a = s.regs + src;
+  writeLanes<uint32_t>(s, dst, n, [a](uint32_t c, uint32_t l) { return a[c * kLanes + l]; });
+}
+
+// Copies n components for the lanes in `mask` only (stores, phi copies: always masked).
+inline void copyMasked(ExecState& s, uint32_t dst, uint32_t src, uint32_t n, LaneMask mask) {
+  uint32_t* d = s.regs + dst;
+  const uint32_t* a = s.regs + src;
+  if (mask == kAllLanes) {
+    std::memmove(d, a, n * kLanes * 4);
+    return;
+  }
+  uint32_t sel[kLanes];
+  for (uint32_t l = 0; l < kLanes; ++l) sel[l] = laneIn(mask, l) ? ~0u : 0u;
+  for (uint32_t c = 0; c < n; ++c)
+    for (uint32_t l = 0; l < kLanes; ++l) {
+      uint32_t i = c * kLanes + l;
+      d[i] = (a[i] & sel[l]) | (d[i] & ~sel[l]);
+    }
+}
+
+}  // namespace pipette::interp

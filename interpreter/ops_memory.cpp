@@ -1,0 +1,178 @@
+// Variables, loads, stores and access chains. Every variable has a fixed place in the
+// register file (GLSL has no recursion), so a pointer whose indices are all constants is
+// resolved while decoding and its loads and stores are plain copies. A pointer with a
+// dynamic index, or a pointer parameter, is a register holding one word address per lane;
+// indices are clamped to the array so no lane can reach outside its variable.
+#include <algorithm>
+
+#include "interpreter/lane_ops.hpp"
+
+namespace pipette::interp {
+
+namespace {
+
+// Stores honour the active mask: helper lanes still store (their values feed derivatives),
+// lanes waiting at other blocks do not.
+void opStoreStatic(ExecState& s, const Instruction& in) {
+  copyMasked(s, in.result, in.a, in.n, s.active);
+}
+
+void opLoadDynamic(ExecState& s, const Instruction& in) {
+  const uint32_t* pointer = s.creg<uint32_t>(in.a);
+  const uint32_t* regs = s.regs;
+  writeLanes<uint32_t>(s, in.result, in.n, [=](uint32_t c, uint32_t l) {
+    return regs[pointer[l] + c * kLanes + l];
+  });
+}
+
+void opStoreDynamic(ExecState& s, const Instruction& in) {
+  const uint32_t* pointer = s.creg<uint32_t>(in.result);
+  const uint32_t* value = s.creg<uint32_t>(in.a);
+  for (uint32_t l = 0; l < kLanes; ++l) {
+    if (!laneIn(s.active, l)) continue;
+    for (uint32_t c = 0; c < in.n; ++c) s.regs[pointer[l] + c * kLanes + l] = value[c * kLanes + l];
+  }
+}
+
+// Pointer arithmetic for a dynamic access chain. extra: base kind (0 static, 1 register),
+// base value, constant word offset, then (index register, element words, last index)
+// per dynamic index.
+void opAccessChain(ExecState& s, const Instruction& in) {
+  const uint32_t* e = s.module->extra.data() + in.extra;
+  uint32_t* out = s.reg<uint32_t>(in.result);
+  uint32_t address[kLanes];
+  if (e[0] == 0) {
+    for (uint32_t l = 0; l < kLanes; ++l) address[l] = e[1] + e[2] * kLanes;
+  } else {
+    const uint32_t* base = s.creg<uint32_t>(e[1]);
+    for (uint32_t l = 0; l < kLanes; ++l) address[l] = base[l] + e[2] * kLanes;
+  }
+  for (uint32_t i = 3; i + 2 < in.extraCount; i += 3) {
+    const int32_t* index = s.creg<int32_t>(e[i]);
+    const uint32_t stride = e[i + 1] * kLanes;
+    const int32_t last = static_cast<int32_t>(e[i + 2]);
+    for (uint32_t l = 0; l < kLanes; ++l)
+      address[l] += static_cast<uint32_t>(std::clamp(index[l], 0, last)) * stride;
+  }
+  for (uint32_t l = 0; l < kLanes; ++l)
+    if (laneIn(s.active, l) || !s.divergent) out[l] = address[l];
+}
+
+void lowerLoad(Decoder& d, const RawInstruction& ri) {
+  uint32_t words = d.type(ri.operand(1)).words;
+  uint32_t result = d.defineResult(ri.operand(1), ri.operand(2));
+  if (auto p = d.staticPointer(ri.operand(3))) {
+    Instruction& in = d.emit(ri, [](ExecState& s, const Instruction& in) {
+      copyLanes(s, in.result, in.a, in.n);
+    }, result);
+    in.a = *p;
+    in.n = words;
+  } else {
+    Instruction& in = d.emit(ri, opLoadDynamic, result);
+    in.a = d.reg(ri.operand(3));
+    in.n = words;
+  }
+}
+
+void lowerStore(Decoder& d, const RawInstruction& ri, uint32_t pointerId, uint32_t valueReg) {
+  uint32_t words = d.type(d.pointeeType(pointerId)).words;
+  if (auto p = d.staticPointer(pointerId)) {
+    Instruction& in = d.emit(ri, opStoreStatic, *p);
+    in.a = valueReg;
+    in.n = words;
+  } else {
+    Instruction& in = d.emit(ri, opStoreDynamic, d.reg(pointerId));
+    in.a = valueReg;
+    in.n = words;
+  }
+}
+
+void lowerAccessChain(Decoder& d, const RawInstruction& ri) {
+  uint32_t resultType = ri.operand(1), id = ri.operand(2), baseId = ri.operand(3);
+  d.module().typeOfId[id] = resultType;
+  uint32_t typeId = d.pointeeType(baseId);
+  uint32_t constantOffset = 0;
+  std::vector<uint32_t> dynamic;
+  for (uint32_t i = 4; i < ri.wordCount; ++i) {
+    const Type& t = d.type(typeId);
+    bool isConstant = false;
+    uint32_t value = d.constantValue(ri.w[i], &isConstant);
+    if (t.kind == TypeKind::Struct) {
+      constantOffset += t.memberOffsets[value];
+      typeId = t.members[value];
+      continue;
+    }
+    uint32_t elementWords = t.kind == TypeKind::Vector ? 1 : d.type(t.element).words;
+    uint32_t last = t.count ? t.count - 1 : 0;
+    if (isConstant) {
+      constantOffset += std::min(value, last) * elementWords;
+    } else {
+      dynamic.insert(dynamic.end(), {d.reg(ri.w[i]), elementWords, last});
+    }
+    typeId = t.element;
+  }
+  auto base = d.staticPointer(baseId);
+  if (base && dynamic.empty()) {
+    d.setStaticPointer(id, *base + constantOffset * kLanes);
+    return;
+  }
+  std::vector<uint32_t> extra = {base ? 0u : 1u, base ? *base : d.reg(baseId), constantOffset};
+  extra.insert(extra.end(), dynamic.begin(), dynamic.end());
+  Instruction& in = d.emit(ri, opAccessChain, d.reg(id));
+  in.extra = d.addExtra(extra);
+  in.extraCount = static_cast<uint32_t>(extra.size());
+}
+
+void lowerFunctionVariable(Decoder& d, const RawInstruction& ri) {
+  Module& m = d.module();
+  uint32_t pointerType = ri.operand(1), id = ri.operand(2);
+  uint32_t words = d.type(d.type(pointerType).element).words;
+  m.typeOfId[id] = pointerType;
+  uint32_t offset = d.allocate(words);
+  d.setStaticPointer(id, offset);
+  // Locals start at zero on every run, so no value can leak between batches.
+  m.perRunInit.push_back({offset, std::vector<uint32_t>(words, 0)});
+  if (ri.wordCount > 4) lowerStore(d, ri, id, d.reg(ri.operand(4)));
+}
+
+}  // namespace
+
+bool lowerMemory(Decoder& d, const RawInstruction& ri) {
+  switch (ri.op) {
+    case spv::OpVariable:
+      lowerFunctionVariable(d, ri);
+      return true;
+    case spv::OpLoad:
+      lowerLoad(d, ri);
+      return true;
+    case spv::OpStore:
+      lowerStore(d, ri, ri.operand(1), d.reg(ri.operand(2)));
+      return true;
+    case spv::OpCopyMemory: {
+      // Load into a scratch register, then store.
+      uint32_t words = d.type(d.pointeeType(ri.operand(2))).words;
+      uint32_t scratch = d.allocate(words);
+      if (auto p = d.staticPointer(ri.operand(2))) {
+        Instruction& in = d.emit(ri, [](ExecState& s, const Instruction& in) {
+          copyLanes(s, in.result, in.a, in.n);
+        }, scratch);
+        in.a = *p;
+        in.n = words;
+      } else {
+        Instruction& in = d.emit(ri, opLoadDynamic, scratch);
+        in.a = d.reg(ri.operand(2));
+        in.n = words;
+      }
+      lowerStore(d, ri, ri.operand(1), scratch);
+      return true;
+    }
+    case spv::OpAccessChain:
+    case spv::OpInBoundsAccessChain:
+      lowerAccessChain(d, ri);
+      return true;
+    default:
+      return false;
+  }
+}
+
+}  // namespace pipette::interp

@@ -1,0 +1,137 @@
+// Variables, access chains with dynamic indices (clamped, never faulting), stores under
+// divergence, and uniform blocks unpacked from bytes laid out by Offset decorations.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "tests/interpreter/spirv_fixture.hpp"
+
+namespace pipette::test {
+namespace {
+
+std::shared_ptr<const interp::Module> build(const std::string& decl, const std::string& body) {
+  std::string error;
+  auto m = assembleModule(fragmentModule(decl, body), &error);
+  EXPECT_TRUE(m) << error;
+  return m;
+}
+
+TEST(Memory, DynamicArrayIndexIsPerLaneAndClamped) {
+  auto m = build(R"(
+      %u4 = OpConstant %u32 4
+      %arr = OpTypeArray %f32 %u4
+      %parr = OpTypePointer Function %arr
+      %f3 = OpConstant %f32 3
+      %f7 = OpConstant %f32 7
+      %init = OpConstantComposite %arr %f1 %f2 %f3 %f7)", R"(
+      %var = OpVariable %parr Function
+      OpStore %var %init
+      %x = OpCompositeExtract %f32 %a 0
+      %idx = OpConvertFToS %i32 %x
+      %p = OpAccessChain %pfnf %var %idx
+      %val = OpLoad %f32 %p
+      %sq = OpFMul %f32 %val %val
+      OpStore %p %sq
+      %p0 = OpAccessChain %pfnf %var %i0
+      %first = OpLoad %f32 %p0
+      %p3 = OpAccessChain %pfnf %var %i3
+      %last = OpLoad %f32 %p3
+      %v = OpCompositeConstruct %v4f %val %first %last %f0
+      OpStore %out0 %v
+      OpReturn)");
+  ASSERT_TRUE(m);
+  std::vector<Vec4> in;
+  for (int l = 0; l < 16; ++l) in.push_back({float(l - 2), 0, 0, 0});  // -2 .. 13
+  LaneRun r = runLanes(m, in, {});
+  ASSERT_TRUE(r.result.ok) << r.result.error;
+  const float values[4] = {1, 2, 3, 7};
+  for (int l = 0; l < 16; ++l) {
+    int clamped = std::clamp(l - 2, 0, 3);
+    EXPECT_FLOAT_EQ(r.out[l][0], values[clamped]) << l;
+    EXPECT_FLOAT_EQ(r.out[l][1], clamped == 0 ? 1.0f : 1.0f) << l;
+    EXPECT_FLOAT_EQ(r.out[l][2], clamped == 3 ? 49.0f : 7.0f) << l;
+  }
+}
+
+TEST(Memory, StoresUnderDivergenceOnlyTouchActiveLanes) {
+  auto m = build("", R"(
+      %var = OpVariable %pfn4f Function
+      OpStore %var %b
+      %x = OpCompositeExtract %f32 %a 0
+      %c = OpFOrdLessThan %bool %x %f1
+      OpSelectionMerge %merge None
+      OpBranchConditional %c %then %merge
+   %then = OpLabel
+      OpStore %var %a
+      OpBranch %merge
+  %merge = OpLabel
+      %v = OpLoad %v4f %var
+      OpStore %out0 %v
+      OpReturn)");
+  ASSERT_TRUE(m);
+  std::vector<Vec4> a, b;
+  for (int l = 0; l < 16; ++l) {
+    a.push_back({float(l % 2), 10, 10, 10});
+    b.push_back({-1, -2, -3, float(l)});
+  }
+  LaneRun r = runLanes(m, a, b);
+  ASSERT_TRUE(r.result.ok);
+  for (int l = 0; l < 16; ++l) EXPECT_FLOAT_EQ(r.out[l][3], l % 2 == 0 ? 10.0f : float(l)) << l;
+}
+
+TEST(Memory, UniformBlockUnpackedFromOffsets) {
+  // uniform Block { vec3 v; float s; mat2x3-like: float arr[2] with stride 16; }
+  std::string decorated = fragmentModule(R"(
+      %u2c = OpConstant %u32 2
+      %farr = OpTypeArray %f32 %u2c
+      %blk = OpTypeStruct %v3f %f32 %farr
+      %pblk = OpTypePointer Uniform %blk
+      %ub = OpVariable %pblk Uniform
+      %pu3 = OpTypePointer Uniform %v3f
+      %puf = OpTypePointer Uniform %f32)", R"(
+      %pv = OpAccessChain %pu3 %ub %i0
+      %v3 = OpLoad %v3f %pv
+      %ps = OpAccessChain %puf %ub %i1
+      %s = OpLoad %f32 %ps
+      %x = OpCompositeExtract %f32 %a 0
+      %ix = OpConvertFToS %i32 %x
+      %pe = OpAccessChain %puf %ub %i2 %ix
+      %e = OpLoad %f32 %pe
+      %vx = OpCompositeExtract %f32 %v3 0
+      %vz = OpCompositeExtract %f32 %v3 2
+      %v = OpCompositeConstruct %v4f %vx %vz %s %e
+      OpStore %out0 %v
+      OpReturn)");
+  const std::string decorations = R"(
+               OpDecorate %farr ArrayStride 16
+               OpMemberDecorate %blk 0 Offset 0
+               OpMemberDecorate %blk 1 Offset 12
+               OpMemberDecorate %blk 2 Offset 16
+               OpDecorate %blk Block
+               OpDecorate %ub DescriptorSet 0
+               OpDecorate %ub Binding 3
+)";
+  decorated.insert(decorated.find("       %void"), decorations);
+  std::string error;
+  auto mod = assembleModule(decorated, &error);
+  ASSERT_TRUE(mod) << error;
+  ASSERT_EQ(mod->buffers.size(), 1u);
+  EXPECT_EQ(mod->buffers[0].binding, 3u);
+  EXPECT_EQ(mod->buffers[0].byteSize, 16u + 16u + 4u);
+  float bytes[12] = {1.5f, 0, 2.5f, 3.5f, 10, 0, 0, 0, 20, 0, 0, 0};
+  interp::Batch batch(mod);
+  batch.bindBuffer(0, 3, std::as_bytes(std::span<const float>(bytes)));
+  const interp::InterfaceVariable* in0 = mod->findInput("in0");
+  for (uint32_t l = 0; l < interp::kLanes; ++l) batch.floats(in0->memoryOffset)[l] = float(l % 2);
+  ASSERT_TRUE(batch.run(interp::kAllLanes).ok);
+  const float* out = batch.floats(mod->findOutput("out0")->memoryOffset);
+  for (uint32_t l = 0; l < interp::kLanes; ++l) {
+    EXPECT_FLOAT_EQ(out[0 * 16 + l], 1.5f);
+    EXPECT_FLOAT_EQ(out[1 * 16 + l], 2.5f);
+    EXPECT_FLOAT_EQ(out[2 * 16 + l], 3.5f);
+    EXPECT_FLOAT_EQ(out[3 * 16 + l], l % 2 ? 20.0f : 10.0f);
+  }
+}
+
+}  // namespace
+}  // namespace pipette::test
