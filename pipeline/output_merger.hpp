@@ -1,0 +1,45 @@
+// The per-fragment operations after shading: the depth test (all eight functions, the write
+// mask), blending (every equation and factor, separate RGB and alpha, the constant colour,
+// clamping for unorm targets) and the colour write mask, applied to a Framebuffer.
+#pragma once
+#include <cstdint>
+
+#include <glm/vec4.hpp>
+
+#include "pipeline/framebuffer.hpp"
+#include "pipeline/state.hpp"
+
+namespace pipette::pipeline {
+
+// fragment <func> stored, e.g. Less passes when fragment < stored.
+bool compareDepth(CompareFunc func, float fragment, float stored);
+
+// The factor (r, g, b, a) that multiplies a term, per GL's table.
+glm::vec4 blendFactor(BlendFactor factor, const glm::vec4& src, const glm::vec4& dst, const glm::vec4& constant);
+
+// Blends src over dst: RGB with rgbEquation and the RGB factors, alpha with alphaEquation and
+// the alpha factors. With blending disabled the result is src. No clamping here.
+glm::vec4 blendColors(const BlendState& state, const glm::vec4& src, const glm::vec4& dst, const glm::vec4& constant);
+
+class OutputMerger {
+ public:
+  OutputMerger(const DrawState& state, Framebuffer& framebuffer);
+
+  // The depth test at pixel (x, y) for window z (clamped to [0, 1]). Passes without a depth
+  // buffer or with the test disabled; GL then leaves depth untouched. On a pass, writes z
+  // when the write mask allows.
+  bool testDepth(uint32_t x, uint32_t y, float z);
+  // The test alone, without writing (for early depth on a quad before deciding to shade).
+  bool wouldPassDepth(uint32_t x, uint32_t y, float z) const;
+
+  // Blends `color` into target `target` at (x, y) and stores the channels the write mask
+  // allows. For unorm targets the source, constant and result are clamped to [0, 1] (GL's
+  // fixed-point rule) and stored rounded to nearest; float targets take values as they are.
+  void writeColor(uint32_t target, uint32_t x, uint32_t y, const glm::vec4& color);
+
+ private:
+  const DrawState& state_;
+  Framebuffer& framebuffer_;
+};
+
+}  // namespace pipette::pipeline
