@@ -49,11 +49,17 @@ double Clipper::planeDistance(const T* v, uint32_t plane) const {
   }
 }
 
-// Bit k set when the vertex is outside plane k. NaN distances count as outside.
+// Bit k set when the vertex is outside plane k. NaN distances count as outside. The view-volume
+// tests compare floats directly (x >= -w is exact and has the sign of the double w + x), which
+// keeps the common all-inside case cheap.
 uint32_t Clipper::outsideMask(const float* v) const {
-  uint32_t mask = 0;
-  for (uint32_t k = 0; k < kPlaneCount; ++k)
-    if (((planeMask_ >> k) & 1u) && !(planeDistance(v, k) >= 0.0)) mask |= 1u << k;
+  const float x = v[0], y = v[1], z = v[2], w = v[3];
+  uint32_t mask = (!(z >= -w) ? 1u << kNear : 0u) | (!(double(w) >= kMinW) ? 1u << kGuardW : 0u) |
+                  (!(z <= w) ? 1u << kFar : 0u) | (!(x >= -w) ? 1u << kLeft : 0u) |
+                  (!(x <= w) ? 1u << kRight : 0u) | (!(y >= -w) ? 1u << kBottom : 0u) |
+                  (!(y <= w) ? 1u << kTop : 0u);
+  for (uint32_t k = kFirstUserPlane; k < kPlaneCount; ++k)
+    if (((planeMask_ >> k) & 1u) && !(v[4 + k - kFirstUserPlane] >= 0.0f)) mask |= 1u << k;
   return mask;
 }
 

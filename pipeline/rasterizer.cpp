@@ -33,8 +33,8 @@ void Rasterizer::rasterizeTriangle(const SetupTriangle& t, uint32_t index, int32
   int32_t qx0 = x0 & ~1, qy0 = y0 & ~1;
   int64_t stepX[3], stepY[3], row[3];
   for (int e = 0; e < 3; ++e) {
-    stepX[e] = t.edges[e].a * kSubPixelScale;
-    stepY[e] = t.edges[e].b * kSubPixelScale;
+    stepX[e] = int64_t(t.edges[e].a) * kSubPixelScale;
+    stepY[e] = int64_t(t.edges[e].b) * kSubPixelScale;
     row[e] = t.edges[e].at(int64_t(qx0) * kSubPixelScale + half, int64_t(qy0) * kSubPixelScale + half);
   }
   for (int32_t qy = qy0; qy <= y1; qy += 2) {

@@ -21,8 +21,9 @@
 namespace pipette::pipeline {
 namespace {
 
+// Round to the nearest 1/256 pixel (ties to even: llrint in the default rounding mode).
 int64_t snap(float v) {
-  return int64_t(std::lround(double(std::clamp(v, -kMaxWindowCoordinate, kMaxWindowCoordinate)) * kSubPixelScale));
+  return int64_t(std::llrint(double(std::clamp(v, -kMaxWindowCoordinate, kMaxWindowCoordinate)) * kSubPixelScale));
 }
 
 // floor(n / d) for d > 0.
@@ -32,8 +33,8 @@ int64_t floorDiv(int64_t n, int64_t d) { return n >= 0 ? n / d : -((-n + d - 1) 
 EdgeFunction makeEdge(int64_t x0, int64_t y0, int64_t x1, int64_t y1) {
   EdgeFunction e;
   int64_t dx = x1 - x0, dy = y1 - y0;
-  e.a = -dy;
-  e.b = dx;
+  e.a = int32_t(-dy);
+  e.b = int32_t(dx);
   e.c = dy * x0 - dx * y0;
   bool ownsTies = dy < 0 || (dy == 0 && dx < 0);  // left or top edge
   if (!ownsTies) e.c -= 1;
@@ -74,12 +75,12 @@ bool buildTriangle(const std::array<WindowVertex, 3>& v, const std::array<int64_
   const double s = 1.0 / kSubPixelScale;
   double px[3], py[3];
   for (int i = 0; i < 3; ++i) px[i] = double(X[i]) * s, py[i] = double(Y[i]) * s;
-  double twoArea = double(area2) * s * s;
+  double invTwoArea = 1.0 / (double(area2) * s * s);
   t.refX = float(px[0]);
   t.refY = float(py[0]);
   // lambda_i(x, y) = E_i(x, y) / (2 area); dE_i/dx = -(y_k - y_j), dE_i/dy = x_k - x_j.
-  t.lambda1 = {float(-(py[0] - py[2]) / twoArea), float((px[0] - px[2]) / twoArea), 0.0f};
-  t.lambda2 = {float(-(py[1] - py[0]) / twoArea), float((px[1] - px[0]) / twoArea), 0.0f};
+  t.lambda1 = {float(-(py[0] - py[2]) * invTwoArea), float((px[0] - px[2]) * invTwoArea), 0.0f};
+  t.lambda2 = {float(-(py[1] - py[0]) * invTwoArea), float((px[1] - px[0]) * invTwoArea), 0.0f};
   t.z = makePlane(v[0].z, v[1].z, v[2].z, t.lambda1, t.lambda2);
   t.oneOverW = makePlane(v[0].oneOverW, v[1].oneOverW, v[2].oneOverW, t.lambda1, t.lambda2);
   for (int i = 0; i < 3; ++i) t.vertexOneOverW[i] = v[i].oneOverW;

@@ -30,8 +30,10 @@ WindowVertex toWindow(const float* clipPosition, const Viewport& viewport, const
 
 // E(X, Y) = a X + b Y + c at fixed-point window coordinates; a pixel is covered when E >= 0
 // at its centre for all three edges. The top-left bias is folded into c.
+// |a| and |b| are differences of 24-bit coordinates, so they fit 32 bits; c needs 64.
 struct EdgeFunction {
-  int64_t a = 0, b = 0, c = 0;
+  int32_t a = 0, b = 0;
+  int64_t c = 0;
   int64_t at(int64_t X, int64_t Y) const { return a * X + b * Y + c; }
 };
 
