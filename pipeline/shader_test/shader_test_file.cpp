@@ -1,0 +1,207 @@
+// Section splitting and [require] / [vertex data] parsing of piglit .shader_test files.
+#include "pipeline/shader_test/shader_test_file.hpp"
+
+#include <fstream>
+#include <sstream>
+
+namespace pipette::shader_test {
+
+namespace {
+
+std::string trim(const std::string& s) {
+  size_t b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  size_t e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+
+std::optional<Requirement> parseRequirement(const std::string& line, int number) {
+  std::istringstream in(line);
+  Requirement r;
+  r.line = number;
+  r.text = line;
+  std::string first;
+  in >> first;
+  if (first == "GLSL" || first == "GL") {
+    std::string next;
+    in >> next;
+    bool es = next == "ES";
+    if (es) in >> r.comparison;
+    else r.comparison = next;
+    in >> r.value;
+    r.kind = first == "GLSL" ? (es ? Requirement::Kind::GlslEsVersion : Requirement::Kind::GlslVersion)
+                             : (es ? Requirement::Kind::GlEsVersion : Requirement::Kind::GlVersion);
+    return r;
+  }
+  if (first == "SIZE") {
+    r.kind = Requirement::Kind::Size;
+    in >> r.width >> r.height;
+    return r;
+  }
+  if (first == "rlimit") {
+    r.kind = Requirement::Kind::Rlimit;
+    in >> r.value;
+    return r;
+  }
+  if (first.rfind("GL_MAX_", 0) == 0) {
+    r.kind = Requirement::Kind::Limit;
+    r.name = first;
+    in >> r.comparison >> r.value;
+    return r;
+  }
+  if (first.rfind("GL_", 0) == 0 || first.rfind("!GL_", 0) == 0) {
+    r.kind = Requirement::Kind::Extension;
+    r.name = first;
+    return r;
+  }
+  r.kind = Requirement::Kind::Other;
+  r.name = first;
+  return r;
+}
+
+std::optional<ParseError> parseVertexHeader(const std::string& line, int number, VertexData* data,
+                                            const std::string& path) {
+  std::istringstream in(line);
+  for (std::string column; in >> column;) {
+    VertexColumn c;
+    c.line = number;
+    size_t a = column.find('/');
+    size_t b = column.find('/', a == std::string::npos ? a : a + 1);
+    if (a == std::string::npos) return ParseError{path, number, "vertex data column '" + column + "' is not name/type/count"};
+    c.name = column.substr(0, a);
+    std::string rest = column.substr(a + 1);
+    if (b != std::string::npos) {
+      c.type = column.substr(a + 1, b - a - 1);
+      std::string count = column.substr(b + 1);
+      // Either a count or a GLSL type name (vec4): take the trailing digit for vecN.
+      if (!count.empty() && std::isdigit(static_cast<unsigned char>(count[0]))) c.components = std::stoi(count);
+      else if (!count.empty() && std::isdigit(static_cast<unsigned char>(count.back()))) c.components = count.back() - '0';
+    } else {
+      c.type = rest;
+    }
+    data->columns.push_back(c);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+int ShaderTestFile::glslVersion() const {
+  for (const Requirement& r : requirements)
+    if (r.kind == Requirement::Kind::GlslVersion || r.kind == Requirement::Kind::GlslEsVersion) {
+      int v = static_cast<int>(r.value * 100 + 0.5);
+      return r.comparison == ">" ? v + 10 : v;
+    }
+  return 110;
+}
+
+bool ShaderTestFile::glslEs() const {
+  for (const Requirement& r : requirements)
+    if (r.kind == Requirement::Kind::GlslEsVersion) return true;
+  return false;
+}
+
+ParseResult parseShaderTest(const std::string& path, const std::string& text) {
+  ShaderTestFile file;
+  file.path = path;
+  ParseResult result;
+  enum class Section { None, Require, Shader, VertexData, Test, Ignored } section = Section::None;
+  std::istringstream in(text);
+  std::string raw;
+  int number = 0;
+  ShaderSection* shader = nullptr;
+  bool headerSeen = false;
+  auto fail = [&](int line, std::string message) {
+    result.error = ParseError{path, line, std::move(message)};
+    return result;
+  };
+  while (std::getline(in, raw)) {
+    ++number;
+    if (!raw.empty() && raw.back() == '\r') raw.pop_back();
+    std::string line = trim(raw);
+    if (!line.empty() && line.front() == '[' && line.back() == ']') {
+      std::string name = line.substr(1, line.size() - 2);
+      shader = nullptr;
+      if (name == "require") section = Section::Require;
+      else if (name == "test") { section = Section::Test; file.testSectionLine = number; }
+      else if (name == "vertex data") { section = Section::VertexData; file.vertexData = VertexData{}; file.vertexData->line = number; headerSeen = false; }
+      else if (name.find("shader") != std::string::npos) {
+        section = Section::Shader;
+        ShaderSection s;
+        s.kind = name;
+        s.firstLine = number + 1;
+        if (name.rfind("vertex shader", 0) == 0) s.stage = ShaderSection::Stage::Vertex;
+        else if (name.rfind("fragment shader", 0) == 0) s.stage = ShaderSection::Stage::Fragment;
+        s.passthrough = name == "vertex shader passthrough";
+        if (name.find(" file") != std::string::npos || name.find("spirv") != std::string::npos ||
+            name.find("binary") != std::string::npos)
+          return fail(number, "section [" + name + "] is not supported");
+        file.shaders.push_back(s);
+        shader = &file.shaders.back();
+      } else {
+        return fail(number, "unknown section [" + name + "]");
+      }
+      continue;
+    }
+    switch (section) {
+      case Section::Shader:
+        shader->source += raw + "\n";
+        break;
+      case Section::Require:
+        if (line.empty() || line[0] == '#') break;
+        if (auto r = parseRequirement(line, number)) file.requirements.push_back(*r);
+        break;
+      case Section::VertexData: {
+        std::string content = trim(line.substr(0, line.find('#')));
+        if (content.empty()) break;
+        if (!headerSeen) {
+          if (auto e = parseVertexHeader(content, number, &*file.vertexData, path)) {
+            result.error = e;
+            return result;
+          }
+          headerSeen = true;
+          break;
+        }
+        std::istringstream row(content);
+        std::vector<double> values;
+        for (std::string w; row >> w;) {
+          char* end = nullptr;
+          double v = std::strtod(w.c_str(), &end);
+          if (*end) {
+            if (w.size() > 2 && w[0] == '0' && (w[1] == 'x' || w[1] == 'X')) v = double(std::strtoull(w.c_str(), nullptr, 16));
+            else return fail(number, "vertex data value '" + w + "' is not a number");
+          }
+          values.push_back(v);
+        }
+        file.vertexData->rows.push_back(values);
+        break;
+      }
+      case Section::Test: {
+        std::string content = trim(line.substr(0, line.find('#')));
+        if (content.empty()) break;
+        TestCommand c;
+        if (auto e = parseTestCommand(line, number, &c)) return fail(number, *e);
+        file.commands.push_back(c);
+        break;
+      }
+      default:
+        break;
+    }
+  }
+  result.file = std::move(file);
+  return result;
+}
+
+ParseResult readShaderTest(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    ParseResult r;
+    r.error = ParseError{path, 0, "cannot open the file"};
+    return r;
+  }
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return parseShaderTest(path, buffer.str());
+}
+
+}  // namespace pipette::shader_test
