@@ -1,0 +1,131 @@
+// compileShader: the frontend's own checks first (NUL byte, #version, macro bombs), then the
+// lowering plan, glslang, the AST checks glslang reports without a line (missing main,
+// recursion), SPIR-V generation, validation, optional optimization, and reflection.
+#include "frontend/glsl_compiler.hpp"
+
+#include <exception>
+
+#include "frontend/ast_facts.hpp"
+#include "frontend/glsl_tokens.hpp"
+#include "frontend/glslang_session.hpp"
+#include "frontend/large_stack_thread.hpp"
+#include "frontend/legacy_builtins.hpp"
+#include "frontend/macro_guard.hpp"
+#include "frontend/shader_lowering.hpp"
+#include "frontend/spirv_passes.hpp"
+#include "frontend/spirv_validator.hpp"
+#include "frontend/version_directive.hpp"
+
+namespace pipette::frontend {
+
+namespace {
+
+constexpr size_t kMaxSourceBytes = size_t(4) << 20;
+
+bool checkSource(const SourceText& source, const std::string& path, std::vector<Diagnostic>& diagnostics) {
+  if (source.text().size() > kMaxSourceBytes) {
+    diagnostics.push_back({Severity::Error, path, 0, 0, "the file is larger than 4 MB; is it really a shader?", ""});
+    return false;
+  }
+  if (auto nul = source.firstNul()) {
+    diagnostics.push_back({Severity::Error, path, nul->line, nul->column,
+                           "the file contains a NUL byte (is it a binary file or saved as UTF-16?); "
+                           "glslang would silently ignore everything after it",
+                           std::string(source.line(nul->line).substr(0, nul->column - 1))});
+    return false;
+  }
+  if (auto bad = checkVersionDirective(findVersionDirective(source), source, path)) {
+    diagnostics.push_back(*bad);
+    return false;
+  }
+  if (auto bomb = checkMacroExpansion(source, path)) {
+    diagnostics.push_back(*bomb);
+    return false;
+  }
+  return true;
+}
+
+// OpExecutionMode %main OriginUpperLeft -> OriginLowerLeft: gl_FragCoord as in OpenGL.
+void useLowerLeftOrigin(std::vector<uint32_t>& words) {
+  constexpr uint32_t kOpExecutionMode = 16, kOriginUpperLeft = 7, kOriginLowerLeft = 8;
+  for (size_t i = 5; i < words.size();) {
+    uint32_t op = words[i] & 0xffff, count = words[i] >> 16;
+    if (count == 0) return;
+    if (op == kOpExecutionMode && count >= 3 && words[i + 2] == kOriginUpperLeft) words[i + 2] = kOriginLowerLeft;
+    i += count;
+  }
+}
+
+// Where the student declared each interface variable, and whether the location was explicit.
+void annotateDeclarations(const AstFacts& facts, const SourceText& source, std::vector<StageVariable>& vars) {
+  for (StageVariable& v : vars) {
+    if (!v.builtIn.empty()) continue;
+    for (const GlobalDeclaration& g : facts.globals) {
+      if (g.name != v.name) continue;
+      v.explicitLocation = g.explicitLocation && !v.legacy;
+      v.declarationLine = g.line, v.declarationColumn = g.column;
+    }
+    size_t offset = std::string_view::npos;
+    if (v.declarationLine == 0 || v.legacy) offset = findIdentifier(source.text(), v.displayName);
+    if (offset != std::string_view::npos) {
+      SourcePosition p = source.positionOf(offset);
+      v.declarationLine = p.line, v.declarationColumn = p.column;
+    }
+  }
+}
+
+bool finishSpirv(const CompileOptions& options, CompiledShader& out) {
+  if (auto invalid = validateSpirv(out.spirv, out.path)) {
+    out.diagnostics.push_back(*invalid);
+    return false;
+  }
+  if (options.optimize) optimizeSpirv(out.spirv, out.path, out.diagnostics);
+  if (hasErrors(out.diagnostics)) return false;
+  if (out.stage == ShaderStage::Fragment) useLowerLeftOrigin(out.spirv);
+  if (auto invalid = validateSpirvForOpenGl(out.spirv, out.path)) {
+    out.diagnostics.push_back(*invalid);
+    return false;
+  }
+  return true;
+}
+
+void compileInto(const ShaderSource& src, const CompileOptions& options, CompiledShader& out) {
+  SourceText source(src.text);
+  out.sourceText = source.text();
+  if (!checkSource(source, src.path, out.diagnostics)) return;
+  LoweringPlan plan = planLowering(findVersionDirective(source), src.stage, source.text());
+  out.legacyNames = plan.legacyNames;
+  GlslangSession session(src, source, plan, options.debugInfo);
+  if (!session.parse(out.diagnostics)) return;
+  out.glslVersion = session.version();
+  out.es = session.es();
+  AstFacts facts = session.astFacts();
+  std::vector<Diagnostic> astErrors = checkEntryPointAndRecursion(facts, source, src.path);
+  out.diagnostics.insert(out.diagnostics.end(), astErrors.begin(), astErrors.end());
+  if (hasErrors(out.diagnostics)) return;
+  if (!session.link(out.diagnostics) || !session.generateSpirv(out.spirv, out.diagnostics)) return;
+  if (!finishSpirv(options, out)) return;
+  out.reflection = reflectSpirv(out.spirv);
+  annotateDeclarations(facts, source, out.reflection.inputs);
+  annotateDeclarations(facts, source, out.reflection.outputs);
+  out.ok = !hasErrors(out.diagnostics);
+}
+
+}  // namespace
+
+CompiledShader compileShader(const ShaderSource& source, const CompileOptions& options) {
+  CompiledShader out;
+  out.stage = source.stage;
+  out.path = source.path;
+  runWithLargeStack([&] {
+    try {
+      compileInto(source, options, out);
+    } catch (const std::exception& e) {
+      out.diagnostics.push_back({Severity::Error, source.path, 0, 0, std::string("internal error: ") + e.what(), ""});
+    }
+  });
+  if (!out.ok) out.spirv.clear();
+  return out;
+}
+
+}  // namespace pipette::frontend

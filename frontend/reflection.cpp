@@ -1,0 +1,166 @@
+// Reflection from SPIR-V: interface variables (gl_PerVertex-style blocks split into members),
+// uniform blocks flattened by walking struct members with their Offset/ArrayStride/MatrixStride
+// decorations, and sampled images. Type names are spelled the GLSL way.
+#include "frontend/reflection.hpp"
+
+#include <algorithm>
+
+#include "frontend/legacy_builtins.hpp"
+#include "frontend/spirv_info.hpp"
+#include "frontend/spirv_types.hpp"
+#include "frontend/reflection_uniforms.hpp"
+
+namespace pipette::frontend {
+
+namespace {
+
+using namespace spv_op;
+namespace dec = spv_decoration;
+
+const char* kBuiltInNames[][2] = {
+    {"0", "Position"}, {"1", "PointSize"}, {"3", "ClipDistance"}, {"4", "CullDistance"}, {"5", "VertexId"},
+    {"6", "InstanceId"}, {"7", "PrimitiveId"}, {"9", "Layer"}, {"10", "ViewportIndex"}, {"15", "FragCoord"},
+    {"16", "PointCoord"}, {"17", "FrontFacing"}, {"18", "SampleId"}, {"19", "SamplePosition"},
+    {"20", "SampleMask"}, {"22", "FragDepth"}, {"23", "HelperInvocation"}, {"42", "VertexIndex"},
+    {"43", "InstanceIndex"}, {"4424", "BaseVertex"}, {"4425", "BaseInstance"}, {"4426", "DrawIndex"}};
+
+std::string builtInName(uint32_t value) {
+  for (auto& entry : kBuiltInNames)
+    if (std::to_string(value) == entry[0]) return entry[1];
+  return "BuiltIn" + std::to_string(value);
+}
+
+void fillInterpolation(const DecorationMap* d, StageVariable& v) {
+  if (!d) return;
+  if (d->count(dec::kFlat)) v.interpolation = Interpolation::Flat;
+  if (d->count(dec::kNoPerspective)) v.interpolation = Interpolation::NoPerspective;
+  v.centroid = d->count(dec::kCentroid) > 0;
+  v.sample = d->count(dec::kSample) > 0;
+  if (auto it = d->find(dec::kBuiltIn); it != d->end() && !it->second.empty()) v.builtIn = builtInName(it->second[0]);
+  if (auto it = d->find(dec::kLocation); it != d->end() && !it->second.empty()) v.location = static_cast<int>(it->second[0]);
+  if (auto it = d->find(dec::kComponent); it != d->end() && !it->second.empty()) v.component = static_cast<int>(it->second[0]);
+}
+
+StageVariable describeVariable(const SpirvInfo& info, uint32_t typeId, std::string name, const DecorationMap* decorations) {
+  StageVariable v;
+  std::vector<uint32_t> sizes;
+  TypeLeaf leaf = leafOf(info, stripArrays(info, typeId, sizes));
+  v.name = std::move(name);
+  v.displayName = v.builtIn.empty() ? legacyDisplayName(v.name) : v.name;
+  v.legacy = findLegacyByLoweredName(v.name) != nullptr;
+  v.typeName = leaf.typeName + arraySuffix(sizes);
+  v.scalarKind = leaf.kind;
+  v.componentCount = leaf.components;
+  v.columns = leaf.columns;
+  int elements = 1;
+  for (uint32_t n : sizes) elements *= static_cast<int>(std::max<uint32_t>(n, 1));
+  v.arraySize = sizes.empty() ? 0 : elements;
+  v.locationCount = leaf.columns * elements;
+  fillInterpolation(decorations, v);
+  if (!v.builtIn.empty()) v.displayName = builtInGlslName(v.builtIn), v.location = -1;
+  return v;
+}
+
+const DecorationMap* decorationsOf(const SpirvInfo& info, uint32_t id) {
+  auto it = info.decorations.find(id);
+  return it == info.decorations.end() ? nullptr : &it->second;
+}
+
+// One interface variable; an interface block (gl_PerVertex) contributes one entry per member.
+void addInterfaceVariable(const SpirvInfo& info, const SpirvVariable& var, std::vector<StageVariable>& out) {
+  const SpirvType* pointer = info.type(var.pointerType);
+  if (!pointer) return;
+  uint32_t typeId = pointer->element;
+  const SpirvType* t = info.type(typeId);
+  bool used = info.usedVariables.count(var.id) > 0;
+  if (t && t->op == kTypeStruct && info.decoration(typeId, dec::kBlock)) {
+    auto members = info.usedMembers.find(var.id);
+    for (uint32_t m = 0; m < t->members.size(); ++m) {
+      auto md = info.memberDecorations.find({typeId, m});
+      StageVariable v = describeVariable(info, t->members[m], info.memberName(typeId, m),
+                                         md == info.memberDecorations.end() ? nullptr : &md->second);
+      v.variableId = var.id, v.memberIndex = static_cast<int>(m);
+      v.used = used && (members == info.usedMembers.end() || members->second.count(m));
+      out.push_back(std::move(v));
+    }
+    return;
+  }
+  StageVariable v = describeVariable(info, typeId, info.name(var.id), decorationsOf(info, var.id));
+  v.variableId = var.id;
+  v.used = used;
+  out.push_back(std::move(v));
+}
+
+}  // namespace
+
+std::string builtInGlslName(std::string_view b) {
+  if (b == "VertexIndex" || b == "VertexId") return "gl_VertexID";
+  if (b == "InstanceIndex" || b == "InstanceId") return "gl_InstanceID";
+  if (b == "PrimitiveId") return "gl_PrimitiveID";
+  if (b == "SampleId") return "gl_SampleID";
+  return "gl_" + std::string(b);
+}
+
+
+Reflection reflectSpirv(std::span<const uint32_t> words) {
+  Reflection r;
+  SpirvInfo info(words);
+  if (!info.valid) return r;
+  r.stage = info.executionModel == 4 ? ShaderStage::Fragment : ShaderStage::Vertex;
+  r.entryPoint = info.entryPointName;
+  r.sourceFile = info.sourceFile;
+  r.originUpperLeft = info.executionModes.count(7) > 0;
+  r.earlyFragmentTests = info.executionModes.count(9) > 0;
+  r.depthReplacing = info.executionModes.count(12) > 0;
+  for (const SpirvVariable& var : info.variables) {
+    if (std::find(info.interface.begin(), info.interface.end(), var.id) == info.interface.end()) continue;
+    if (var.storageClass == spv_storage::kInput) addInterfaceVariable(info, var, r.inputs);
+    if (var.storageClass == spv_storage::kOutput) addInterfaceVariable(info, var, r.outputs);
+  }
+  for (const auto* list : {&r.inputs, &r.outputs})
+    for (const StageVariable& v : *list)
+      if (!v.builtIn.empty() && v.used) r.builtInsUsed.push_back(v.displayName);
+  addUniformBlocks(info, r);
+  addSamplers(info, r);
+  return r;
+}
+
+namespace {
+
+template <typename T>
+const T* findByName(const std::vector<T>& list, std::string_view name) {
+  for (const T& v : list)
+    if (v.name == name) return &v;
+  for (const T& v : list)
+    if (v.displayName == name) return &v;
+  return nullptr;
+}
+
+}  // namespace
+
+const StageVariable* Reflection::findInput(std::string_view name) const { return findByName(inputs, name); }
+const StageVariable* Reflection::findOutput(std::string_view name) const { return findByName(outputs, name); }
+const UniformVariable* Reflection::findUniform(std::string_view name) const { return findByName(uniforms, name); }
+const SamplerBinding* Reflection::findSampler(std::string_view name) const { return findByName(samplers, name); }
+
+const UniformBlock* Reflection::findBlock(std::string_view name) const {
+  for (const UniformBlock& b : blocks)
+    if (b.name == name || (!b.instanceName.empty() && b.instanceName == name)) return &b;
+  return nullptr;
+}
+
+const char* scalarKindName(ScalarKind kind) {
+  static const char* kNames[] = {"float", "int", "uint", "bool", "double", "struct", "opaque", "unknown"};
+  return kNames[static_cast<int>(kind)];
+}
+
+const char* interpolationName(Interpolation i) {
+  return i == Interpolation::Flat ? "flat" : i == Interpolation::NoPerspective ? "noperspective" : "smooth";
+}
+
+const char* samplerDimName(SamplerDim dim) {
+  static const char* kNames[] = {"1D", "2D", "3D", "Cube", "Rect", "Buffer", "SubpassData"};
+  return kNames[static_cast<int>(dim)];
+}
+
+}  // namespace pipette::frontend

@@ -1,0 +1,161 @@
+// Flattening a block: struct members by their Offset, arrays of structs (and arrays of arrays)
+// element by element at ArrayStride, and leaves (scalars, vectors, matrices, arrays of those)
+// with their strides. MatrixStride and RowMajor are member decorations of the enclosing struct.
+#include "frontend/reflection_uniforms.hpp"
+
+#include <algorithm>
+
+#include "frontend/legacy_builtins.hpp"
+#include "frontend/spirv_types.hpp"
+
+namespace pipette::frontend {
+
+namespace {
+
+using namespace spv_op;
+namespace dec = spv_decoration;
+
+uint32_t literalOr(const std::vector<uint32_t>* operands, uint32_t fallback) {
+  return operands && !operands->empty() ? (*operands)[0] : fallback;
+}
+
+struct MemberLayout {
+  uint32_t matrixStride = 0;
+  bool rowMajor = false;
+};
+
+class BlockFlattener {
+ public:
+  BlockFlattener(const SpirvInfo& info, const UniformBlock& block, std::vector<UniformVariable>& out)
+      : info_(info), block_(block), out_(out) {}
+
+  void flatten(uint32_t typeId, const std::string& name, uint32_t offset, MemberLayout layout, bool used, int depth) {
+    const SpirvType* t = info_.type(typeId);
+    if (!t || depth > 32) return;
+    if (t->op == kTypeArray || t->op == kTypeRuntimeArray) {
+      uint32_t stride = literalOr(info_.decoration(typeId, dec::kArrayStride), 0);
+      const SpirvType* element = info_.type(t->element);
+      bool expand = element && (element->op == kTypeStruct || element->op == kTypeArray);
+      if (!expand) return addLeaf(t->element, name, offset, layout, used, t->count, stride);
+      for (uint32_t k = 0; k < t->count && k < 4096; ++k)
+        flatten(t->element, name + "[" + std::to_string(k) + "]", offset + k * stride, layout, used, depth + 1);
+      return;
+    }
+    if (t->op == kTypeStruct) {
+      for (uint32_t m = 0; m < t->members.size(); ++m) {
+        uint32_t memberOffset = literalOr(info_.memberDecoration(typeId, m, dec::kOffset), 0);
+        MemberLayout ml{literalOr(info_.memberDecoration(typeId, m, dec::kMatrixStride), 0),
+                        info_.memberDecoration(typeId, m, dec::kRowMajor) != nullptr};
+        std::string memberName = info_.memberName(typeId, m);
+        flatten(t->members[m], name.empty() ? memberName : name + "." + memberName, offset + memberOffset, ml, used,
+                depth + 1);
+      }
+      return;
+    }
+    addLeaf(typeId, name, offset, layout, used, 0, 0);
+  }
+
+ private:
+  void addLeaf(uint32_t typeId, const std::string& name, uint32_t offset, MemberLayout layout, bool used,
+               uint32_t arraySize, uint32_t arrayStride) {
+    TypeLeaf leaf = leafOf(info_, typeId);
+    const SpirvType* t = info_.type(typeId);
+    uint32_t scalarBytes = leaf.kind == ScalarKind::Double ? 8 : 4;
+    UniformVariable u;
+    u.name = name;
+    u.displayName = legacyDisplayName(name);
+    u.typeName = leaf.typeName;
+    u.scalarKind = leaf.kind;
+    u.componentCount = leaf.components;
+    u.columns = leaf.columns;
+    u.arraySize = static_cast<int>(arraySize);
+    u.offset = offset;
+    u.arrayStride = arrayStride;
+    bool matrix = t && t->op == kTypeMatrix;
+    u.matrixStride = matrix ? layout.matrixStride : 0;
+    u.rowMajor = matrix && layout.rowMajor;
+    uint32_t elementSize = matrix ? layout.matrixStride * static_cast<uint32_t>(u.rowMajor ? leaf.components : leaf.columns)
+                                  : scalarBytes * static_cast<uint32_t>(leaf.components);
+    u.size = arraySize > 0 ? arraySize * arrayStride : elementSize;
+    u.blockName = block_.name;
+    u.set = block_.set, u.binding = block_.binding;
+    u.used = used;
+    out_.push_back(std::move(u));
+  }
+
+  const SpirvInfo& info_;
+  const UniformBlock& block_;
+  std::vector<UniformVariable>& out_;
+};
+
+bool isBlockVariable(const SpirvInfo& info, const SpirvVariable& var, uint32_t& structType, bool& storage) {
+  const SpirvType* pointer = info.type(var.pointerType);
+  if (!pointer) return false;
+  structType = pointer->element;
+  bool block = info.decoration(structType, dec::kBlock) != nullptr;
+  bool bufferBlock = info.decoration(structType, dec::kBufferBlock) != nullptr;
+  storage = var.storageClass == spv_storage::kStorageBuffer || bufferBlock;
+  return (var.storageClass == spv_storage::kUniform && (block || bufferBlock)) ||
+         (var.storageClass == spv_storage::kStorageBuffer && block);
+}
+
+}  // namespace
+
+void addUniformBlocks(const SpirvInfo& info, Reflection& r) {
+  for (const SpirvVariable& var : info.variables) {
+    uint32_t structType = 0;
+    UniformBlock block;
+    if (!isBlockVariable(info, var, structType, block.storageBuffer)) continue;
+    block.name = info.name(structType);
+    block.instanceName = info.name(var.id);
+    block.defaultBlock = block.name == "gl_DefaultUniformBlock";
+    block.set = static_cast<int>(literalOr(info.decoration(var.id, dec::kDescriptorSet), 0));
+    block.binding = static_cast<int>(literalOr(info.decoration(var.id, dec::kBinding), 0));
+    block.used = info.usedVariables.count(var.id) > 0;
+    block.variableId = var.id;
+    const SpirvType* t = info.type(structType);
+    if (!t) continue;
+    auto usedMembers = info.usedMembers.find(var.id);
+    std::string prefix = block.defaultBlock || block.instanceName.empty() ? "" : block.name + ".";
+    size_t first = r.uniforms.size();
+    BlockFlattener flattener(info, block, r.uniforms);
+    for (uint32_t m = 0; m < t->members.size(); ++m) {
+      bool used = block.used && (usedMembers == info.usedMembers.end() || usedMembers->second.count(m) > 0);
+      uint32_t offset = literalOr(info.memberDecoration(structType, m, dec::kOffset), 0);
+      MemberLayout layout{literalOr(info.memberDecoration(structType, m, dec::kMatrixStride), 0),
+                          info.memberDecoration(structType, m, dec::kRowMajor) != nullptr};
+      flattener.flatten(t->members[m], prefix + info.memberName(structType, m), offset, layout, used, 0);
+    }
+    for (size_t i = first; i < r.uniforms.size(); ++i)
+      block.size = std::max(block.size, r.uniforms[i].offset + r.uniforms[i].size);
+    r.blocks.push_back(std::move(block));
+  }
+}
+
+void addSamplers(const SpirvInfo& info, Reflection& r) {
+  for (const SpirvVariable& var : info.variables) {
+    const SpirvType* pointer = info.type(var.pointerType);
+    if (!pointer || var.storageClass != spv_storage::kUniformConstant) continue;
+    std::vector<uint32_t> sizes;
+    const SpirvType* sampled = info.type(stripArrays(info, pointer->element, sizes));
+    const SpirvType* image = sampled && sampled->op == kTypeSampledImage ? info.type(sampled->element) : nullptr;
+    if (!image) continue;
+    SamplerBinding s;
+    s.name = info.name(var.id);
+    s.displayName = legacyDisplayName(s.name);
+    s.typeName = samplerTypeName(info, *image) + arraySuffix(sizes);
+    s.set = static_cast<int>(literalOr(info.decoration(var.id, dec::kDescriptorSet), 0));
+    s.binding = static_cast<int>(literalOr(info.decoration(var.id, dec::kBinding), 0));
+    s.dimension = static_cast<SamplerDim>(std::min<uint32_t>(image->dim, 6));
+    s.shadow = image->depth == 1;
+    s.arrayed = image->arrayed != 0;
+    s.multisampled = image->multisampled != 0;
+    s.arraySize = sizes.empty() ? 0 : static_cast<int>(sizes[0]);
+    s.resultKind = scalarKindOf(info, image->element);
+    s.used = info.usedVariables.count(var.id) > 0;
+    s.variableId = var.id;
+    r.samplers.push_back(std::move(s));
+  }
+}
+
+}  // namespace pipette::frontend

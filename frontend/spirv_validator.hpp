@@ -1,0 +1,20 @@
+// SPIRV-Tools validation of what glslang (or spirv-opt) produced. A failure is Pipette's bug,
+// not the student's, so it comes back as an "internal error" diagnostic rather than a crash.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+
+#include "frontend/diagnostic.hpp"
+
+namespace pipette::frontend {
+
+// Validates for Vulkan 1.0 (SPIR-V 1.0) rules, the environment glslang targets; nullopt when valid.
+std::optional<Diagnostic> validateSpirv(std::span<const uint32_t> words, const std::string& path);
+
+// Validates for OpenGL 4.5 (GL_ARB_gl_spirv) rules, which allow OriginLowerLeft: the check that
+// runs on the words the frontend finally hands out.
+std::optional<Diagnostic> validateSpirvForOpenGl(std::span<const uint32_t> words, const std::string& path);
+
+}  // namespace pipette::frontend

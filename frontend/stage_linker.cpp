@@ -1,0 +1,128 @@
+// Link rules (GLSL 1.10-4.20 and ES 3.0): a statically used fragment input needs a vertex
+// output with the same name, or the same explicit location; types must match exactly, and so
+// must the interpolation qualifier (flat/smooth/noperspective). Legacy gl_Color and
+// gl_SecondaryColor read gl_FrontColor/gl_BackColor (front/back chosen by facing).
+#include "frontend/stage_linker.hpp"
+
+#include "frontend/closest_name.hpp"
+#include "frontend/glsl_tokens.hpp"
+#include "frontend/source_text.hpp"
+
+namespace pipette::frontend {
+
+namespace {
+
+Diagnostic at(const CompiledShader& shader, const StageVariable* v, Severity severity, std::string message) {
+  Diagnostic d{severity, shader.path, 0, 0, std::move(message), ""};
+  if (v && v->declarationLine > 0) {
+    SourceText text(shader.sourceText);
+    d.line = v->declarationLine, d.column = v->declarationColumn;
+    d.sourceLineText = std::string(text.line(d.line));
+  }
+  return d;
+}
+
+const StageVariable* findOutput(const CompiledShader& vs, const StageVariable& in) {
+  for (const StageVariable& out : vs.reflection.outputs) {
+    if (!out.builtIn.empty()) continue;
+    if (out.name == in.name) return &out;
+    if (in.explicitLocation && out.explicitLocation && out.location == in.location && out.component == in.component)
+      return &out;
+  }
+  return nullptr;
+}
+
+const StageVariable* outputNamed(const CompiledShader& vs, std::string_view name) {
+  for (const StageVariable& out : vs.reflection.outputs)
+    if (out.name == name) return &out;
+  return nullptr;
+}
+
+// gl_Color / gl_SecondaryColor in the fragment shader: fed by the front and back colours.
+bool linkLegacyColor(const CompiledShader& vs, const CompiledShader& fs, const StageVariable& in, LinkResult& r) {
+  bool secondary = in.name == "pipette_SecondaryColor";
+  if (in.name != "pipette_Color" && !secondary) return false;
+  const StageVariable* front = outputNamed(vs, secondary ? "pipette_FrontSecondaryColor" : "pipette_FrontColor");
+  const StageVariable* back = outputNamed(vs, secondary ? "pipette_BackSecondaryColor" : "pipette_BackColor");
+  if (!front && !back) {
+    r.diagnostics.push_back(at(fs, &in, Severity::Warning,
+                               "'" + in.displayName + "' is read, but the vertex shader '" + vs.path + "' writes neither " +
+                                   (secondary ? "gl_FrontSecondaryColor nor gl_BackSecondaryColor" : "gl_FrontColor nor gl_BackColor") +
+                                   "; its value is undefined"));
+    return true;
+  }
+  VaryingLink link{in.name, front ? front->name : back->name, front && back ? back->name : "",
+                   in.location, front ? front->location : back->location, front && back ? back->location : -1, 1};
+  r.varyings.push_back(link);
+  return true;
+}
+
+// Legacy arrays (gl_TexCoord) and gl_ClipDistance may differ in size between the stages.
+bool sameType(const StageVariable& a, const StageVariable& b) {
+  if (a.typeName == b.typeName) return true;
+  return a.legacy && b.legacy && a.scalarKind == b.scalarKind && a.componentCount == b.componentCount;
+}
+
+void checkPair(const CompiledShader& vs, const CompiledShader& fs, const StageVariable& out, const StageVariable& in,
+               LinkResult& r) {
+  if (!sameType(out, in)) {
+    r.diagnostics.push_back(at(fs, &in, Severity::Error,
+                               "'" + in.displayName + "' is " + in.typeName + " here but " + out.typeName +
+                                   " in the vertex shader; the types of a varying must match"));
+    r.diagnostics.push_back(at(vs, &out, Severity::Note, "'" + out.displayName + "' is declared " + out.typeName + " here"));
+  }
+  if (out.interpolation != in.interpolation) {
+    r.diagnostics.push_back(at(fs, &in, Severity::Error,
+                               "'" + in.displayName + "' is " + interpolationName(in.interpolation) +
+                                   " here but " + interpolationName(out.interpolation) +
+                                   " in the vertex shader; the interpolation qualifiers must match"));
+    r.diagnostics.push_back(at(vs, &out, Severity::Note,
+                               "'" + out.displayName + "' is declared " + interpolationName(out.interpolation) + " here"));
+  }
+}
+
+void reportUnwritten(const CompiledShader& vs, const CompiledShader& fs, const StageVariable& in, LinkResult& r) {
+  r.diagnostics.push_back(at(fs, &in, Severity::Error, "'" + in.displayName + "' is not written by the vertex shader"));
+  std::vector<std::string> names;
+  for (const StageVariable& out : vs.reflection.outputs)
+    if (out.builtIn.empty()) names.push_back(out.displayName);
+  std::string closest = closestName(in.displayName, names);
+  for (const StageVariable& out : vs.reflection.outputs) {
+    if (closest.empty() || out.displayName != closest) continue;
+    r.diagnostics.push_back(at(vs, &out, Severity::Note,
+                               "the vertex shader has an output '" + out.displayName + "'; did you mean '" +
+                                   out.displayName + "'?"));
+    return;
+  }
+  // Point at the vertex shader's main(), where the output would be written.
+  Diagnostic note{Severity::Note, vs.path, 0, 0,
+                  "the vertex shader declares no output '" + in.displayName + "'; declare 'out " + in.typeName + " " +
+                      in.displayName + ";' and write it in main()",
+                  ""};
+  SourceText text(vs.sourceText);
+  if (size_t offset = findIdentifier(text.text(), "main"); offset != std::string_view::npos) {
+    SourcePosition p = text.positionOf(offset);
+    note.line = p.line, note.column = p.column, note.sourceLineText = std::string(text.line(p.line));
+  }
+  r.diagnostics.push_back(note);
+}
+
+}  // namespace
+
+LinkResult linkStages(const CompiledShader& vs, const CompiledShader& fs) {
+  LinkResult r;
+  for (const StageVariable& in : fs.reflection.inputs) {
+    if (!in.builtIn.empty() || linkLegacyColor(vs, fs, in, r)) continue;
+    const StageVariable* out = findOutput(vs, in);
+    if (!out) {
+      if (in.used) reportUnwritten(vs, fs, in, r);
+      continue;
+    }
+    checkPair(vs, fs, *out, in, r);
+    r.varyings.push_back({in.name, out->name, "", in.location, out->location, -1, in.locationCount});
+  }
+  r.ok = !hasErrors(r.diagnostics);
+  return r;
+}
+
+}  // namespace pipette::frontend

@@ -1,0 +1,29 @@
+// The shader's `#version` line as written, checked against the GLSL versions that exist, so
+// `#version 999` gets a line and column (glslang says only "version not supported").
+#pragma once
+#include <optional>
+#include <string>
+
+#include "frontend/diagnostic.hpp"
+#include "frontend/source_text.hpp"
+
+namespace pipette::frontend {
+
+struct VersionDirective {
+  bool present = false;  // no #version means GLSL 1.10
+  int number = 110;
+  bool es = false;       // `#version 100` and `#version 3x0 es`
+  std::string profile;   // "core", "compatibility", "es" or empty, as written
+  int line = 0;
+  int numberColumn = 0;
+  int profileColumn = 0;
+};
+
+VersionDirective findVersionDirective(const SourceText& source);
+
+// An error diagnostic (with path, line, column and the line's text) when the directive names
+// a version or profile that GLSL does not have; nullopt when it is fine.
+std::optional<Diagnostic> checkVersionDirective(const VersionDirective& version,
+                                                const SourceText& source, const std::string& path);
+
+}  // namespace pipette::frontend
