@@ -16,6 +16,21 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g -ftree-vectorize -fno-math-errno")
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -fno-math-errno")
 
+# Wider vectors for the interpreter's lane loops when the build machine has them (the
+# machine that builds Pipette is the one that runs it; a binary built elsewhere stays
+# portable by turning this off).
+include(CheckCXXSourceRuns)
+set(CMAKE_REQUIRED_FLAGS "-mavx2 -mfma")
+check_cxx_source_runs("
+  #include <immintrin.h>
+  int main() { __m256 a = _mm256_set1_ps(1.0f); a = _mm256_fmadd_ps(a, a, a);
+               return _mm256_cvtss_f32(a) == 2.0f ? 0 : 1; }" PIPETTE_HOST_HAS_AVX2)
+unset(CMAKE_REQUIRED_FLAGS)
+option(PIPETTE_AVX2 "Build the interpreter's lane loops for AVX2 and FMA" ${PIPETTE_HOST_HAS_AVX2})
+if(PIPETTE_AVX2)
+  add_compile_options(-mavx2 -mfma)
+endif()
+
 find_package(glslang REQUIRED)
 find_package(SPIRV-Tools REQUIRED)
 find_package(SPIRV-Tools-opt REQUIRED)

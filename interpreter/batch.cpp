@@ -12,9 +12,11 @@ namespace pipette::interp {
 namespace {
 
 void broadcast(std::vector<uint32_t>& regs, const Module::Init& init) {
-  uint32_t* d = regs.data() + init.reg;
-  for (size_t c = 0; c < init.words.size(); ++c)
-    for (uint32_t l = 0; l < kLanes; ++l) d[c * kLanes + l] = init.words[c];
+  uint32_t* __restrict d = regs.data() + init.reg;
+  for (size_t c = 0; c < init.words.size(); ++c) {
+    const uint32_t value = init.words[c];
+    for (uint32_t l = 0; l < kLanes; ++l) d[c * kLanes + l] = value;
+  }
 }
 
 }  // namespace

@@ -94,58 +94,60 @@ struct FindSMsb {
 
 // --- Per-lane vector functions. `in.c` is the operand vector size. --------------------
 
-inline float dotAt(const float* a, const float* b, uint32_t size, uint32_t l) {
-  float sum = 0.0f;
-  for (uint32_t i = 0; i < size; ++i) sum += a[i * kLanes + l] * b[i * kLanes + l];
-  return sum;
+// Per-lane dot product of two `size`-component vectors, lane loop innermost (vectorizes).
+inline void dotLanes(const float* a, const float* b, uint32_t size, float* out) {
+  for (uint32_t l = 0; l < kLanes; ++l) out[l] = 0.0f;
+  for (uint32_t i = 0; i < size; ++i)
+    for (uint32_t l = 0; l < kLanes; ++l) out[l] += a[i * kLanes + l] * b[i * kLanes + l];
 }
 
 void opLength(ExecState& s, const Instruction& in) {
   const float* a = s.creg<float>(in.a);
-  const uint32_t size = in.c;
-  writeLanes<float>(s, in.result, 1,
-                    [=](uint32_t, uint32_t l) { return std::sqrt(dotAt(a, a, size, l)); });
+  alignas(64) float d[kLanes];
+  dotLanes(a, a, in.c, d);
+  writeLanes<float>(s, in.result, 1, [&](uint32_t, uint32_t l) { return std::sqrt(d[l]); });
 }
 
 void opDistance(ExecState& s, const Instruction& in) {
   const float* a = s.creg<float>(in.a);
   const float* b = s.creg<float>(in.b);
-  const uint32_t size = in.c;
-  writeLanes<float>(s, in.result, 1, [=](uint32_t, uint32_t l) {
-    float sum = 0.0f;
-    for (uint32_t i = 0; i < size; ++i) {
+  alignas(64) float sum[kLanes] = {};
+  for (uint32_t i = 0; i < in.c; ++i)
+    for (uint32_t l = 0; l < kLanes; ++l) {
       float d = a[i * kLanes + l] - b[i * kLanes + l];
-      sum += d * d;
+      sum[l] += d * d;
     }
-    return std::sqrt(sum);
-  });
+  writeLanes<float>(s, in.result, 1, [&](uint32_t, uint32_t l) { return std::sqrt(sum[l]); });
 }
 
 void opNormalize(ExecState& s, const Instruction& in) {
   const float* a = s.creg<float>(in.a);
-  const uint32_t size = in.n;
-  writeLanes<float>(s, in.result, in.n, [=](uint32_t c, uint32_t l) {
-    return a[c * kLanes + l] / std::sqrt(dotAt(a, a, size, l));
-  });
+  alignas(64) float inv[kLanes];
+  dotLanes(a, a, in.n, inv);
+  for (uint32_t l = 0; l < kLanes; ++l) inv[l] = 1.0f / std::sqrt(inv[l]);
+  writeLanes<float>(s, in.result, in.n,
+                    [&](uint32_t c, uint32_t l) { return a[c * kLanes + l] * inv[l]; });
 }
 
 void opCross(ExecState& s, const Instruction& in) {
   const float* a = s.creg<float>(in.a);
   const float* b = s.creg<float>(in.b);
-  writeLanes<float>(s, in.result, 3, [=](uint32_t c, uint32_t l) {
-    uint32_t i = (c + 1) % 3, j = (c + 2) % 3;
-    return a[i * kLanes + l] * b[j * kLanes + l] - a[j * kLanes + l] * b[i * kLanes + l];
-  });
+  alignas(64) float r[3][kLanes];
+  for (uint32_t c = 0; c < 3; ++c) {
+    const uint32_t i = (c + 1) % 3, j = (c + 2) % 3;
+    for (uint32_t l = 0; l < kLanes; ++l)
+      r[c][l] = a[i * kLanes + l] * b[j * kLanes + l] - a[j * kLanes + l] * b[i * kLanes + l];
+  }
+  writeLanes<float>(s, in.result, 3, [&](uint32_t c, uint32_t l) { return r[c][l]; });
 }
 
 // faceforward(N, I, Nref) = dot(Nref, I) < 0 ? N : -N
 void opFaceForward(ExecState& s, const Instruction& in) {
   const float* n = s.creg<float>(in.a);
-  const float* i = s.creg<float>(in.b);
-  const float* r = s.creg<float>(in.c);
-  const uint32_t size = in.n;
-  writeLanes<float>(s, in.result, in.n, [=](uint32_t c, uint32_t l) {
-    return dotAt(r, i, size, l) < 0.0f ? n[c * kLanes + l] : -n[c * kLanes + l];
+  alignas(64) float d[kLanes];
+  dotLanes(s.creg<float>(in.c), s.creg<float>(in.b), in.n, d);
+  writeLanes<float>(s, in.result, in.n, [&](uint32_t c, uint32_t l) {
+    return d[l] < 0.0f ? n[c * kLanes + l] : -n[c * kLanes + l];
   });
 }
 
@@ -153,9 +155,10 @@ void opFaceForward(ExecState& s, const Instruction& in) {
 void opReflect(ExecState& s, const Instruction& in) {
   const float* i = s.creg<float>(in.a);
   const float* n = s.creg<float>(in.b);
-  const uint32_t size = in.n;
-  writeLanes<float>(s, in.result, in.n, [=](uint32_t c, uint32_t l) {
-    return i[c * kLanes + l] - 2.0f * dotAt(n, i, size, l) * n[c * kLanes + l];
+  alignas(64) float d[kLanes];
+  dotLanes(n, i, in.n, d);
+  writeLanes<float>(s, in.result, in.n, [&](uint32_t c, uint32_t l) {
+    return i[c * kLanes + l] - 2.0f * d[l] * n[c * kLanes + l];
   });
 }
 
@@ -165,12 +168,13 @@ void opRefract(ExecState& s, const Instruction& in) {
   const float* i = s.creg<float>(in.a);
   const float* n = s.creg<float>(in.b);
   const float* eta = s.creg<float>(in.c);
-  const uint32_t size = in.n;
-  writeLanes<float>(s, in.result, in.n, [=](uint32_t c, uint32_t l) {
-    float d = dotAt(n, i, size, l), e = eta[l];
-    float k = 1.0f - e * e * (1.0f - d * d);
+  alignas(64) float d[kLanes];
+  dotLanes(n, i, in.n, d);
+  writeLanes<float>(s, in.result, in.n, [&](uint32_t c, uint32_t l) {
+    float e = eta[l];
+    float k = 1.0f - e * e * (1.0f - d[l] * d[l]);
     if (k < 0.0f) return 0.0f;
-    return e * i[c * kLanes + l] - (e * d + std::sqrt(k)) * n[c * kLanes + l];
+    return e * i[c * kLanes + l] - (e * d[l] + std::sqrt(k)) * n[c * kLanes + l];
   });
 }
 

@@ -47,24 +47,23 @@ struct SMod {  // sign of the divisor
 void opDot(ExecState& s, const Instruction& in) {
   const float* a = s.creg<float>(in.a);
   const float* b = s.creg<float>(in.b);
-  const uint32_t size = in.c;
-  writeLanes<float>(s, in.result, 1, [=](uint32_t, uint32_t l) {
-    float sum = 0.0f;
-    for (uint32_t i = 0; i < size; ++i) sum += a[i * kLanes + l] * b[i * kLanes + l];
-    return sum;
-  });
+  alignas(64) float sum[kLanes] = {};
+  for (uint32_t i = 0; i < in.c; ++i)
+    for (uint32_t l = 0; l < kLanes; ++l) sum[l] += a[i * kLanes + l] * b[i * kLanes + l];
+  writeLanes<float>(s, in.result, 1, [&](uint32_t, uint32_t l) { return sum[l]; });
 }
 
-// Matrix (c columns of r rows) times vector (c) -> vector (r).
+// Matrix (c columns of r rows) times vector (c) -> vector (r): the columns scaled by the
+// vector's components and summed.
 void opMatrixTimesVector(ExecState& s, const Instruction& in) {
   const float* m = s.creg<float>(in.a);
   const float* v = s.creg<float>(in.b);
   const uint32_t cols = in.c, rows = in.d;
-  writeLanes<float>(s, in.result, rows, [=](uint32_t r, uint32_t l) {
-    float sum = 0.0f;
-    for (uint32_t c = 0; c < cols; ++c) sum += m[(c * rows + r) * kLanes + l] * v[c * kLanes + l];
-    return sum;
-  });
+  alignas(64) float sum[4][kLanes] = {};
+  for (uint32_t c = 0; c < cols; ++c)
+    for (uint32_t r = 0; r < rows; ++r)
+      for (uint32_t l = 0; l < kLanes; ++l) sum[r][l] += m[(c * rows + r) * kLanes + l] * v[c * kLanes + l];
+  writeLanes<float>(s, in.result, rows, [&](uint32_t r, uint32_t l) { return sum[r][l]; });
 }
 
 // Vector (r) times matrix (c columns of r rows) -> vector (c): v dotted with each column.

@@ -58,10 +58,31 @@ void opAccessChain(ExecState& s, const Instruction& in) {
     if (laneIn(s.active, l) || !s.divergent) out[l] = address[l];
 }
 
+// Memory no instruction can write while a batch runs: stage inputs, uniforms, samplers.
+bool readOnlyStorage(uint32_t storageClass) {
+  switch (static_cast<spv::StorageClass>(storageClass)) {
+    case spv::StorageClassInput: case spv::StorageClassUniform:
+    case spv::StorageClassUniformConstant: case spv::StorageClassPushConstant:
+      return true;
+    default:
+      return false;
+  }
+}
+
 void lowerLoad(Decoder& d, const RawInstruction& ri) {
   uint32_t words = d.type(ri.operand(1)).words;
+  Module& m = d.module();
+  auto p = d.staticPointer(ri.operand(3));
+  // A load from read-only memory through a constant pointer is free: the result names the
+  // variable's own words (unless a phi claimed a register for the result first).
+  if (p && readOnlyStorage(d.type(d.typeOf(ri.operand(3))).storageClass) &&
+      m.regOf[ri.operand(2)] == kNoReg) {
+    m.typeOfId[ri.operand(2)] = ri.operand(1);
+    m.regOf[ri.operand(2)] = *p;
+    return;
+  }
   uint32_t result = d.defineResult(ri.operand(1), ri.operand(2));
-  if (auto p = d.staticPointer(ri.operand(3))) {
+  if (p) {
     Instruction& in = d.emit(ri, [](ExecState& s, const Instruction& in) {
       copyLanes(s, in.result, in.a, in.n);
     }, result);

@@ -138,7 +138,9 @@ TEST(ControlFlow, KillRemovesLanesAndTheRestFinish) {
   ASSERT_TRUE(r.result.ok) << r.result.error;
   for (int l = 0; l < 16; ++l) {
     EXPECT_EQ((r.discarded >> l) & 1u, l % 3 == 2 ? 1u : 0u) << l;
-    if (l % 3 != 2) EXPECT_FLOAT_EQ(r.out[l][0], float(l % 3));
+    if (l % 3 != 2) {
+      EXPECT_FLOAT_EQ(r.out[l][0], float(l % 3));
+    }
   }
 }
 
