@@ -1,0 +1,118 @@
+// Vertex stage: attribute fetch into batch inputs, one interpreter run per 16 vertices,
+// outputs gathered from the structure-of-arrays register file into per-vertex records.
+#include "pipeline/vertex_stage.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace pipette::pipeline {
+namespace {
+
+// SPIR-V BuiltIn numbers the vertex stage reads or writes.
+constexpr int32_t kBuiltInPosition = 0, kBuiltInPointSize = 1, kBuiltInClipDistance = 3;
+constexpr int32_t kBuiltInVertexId = 5, kBuiltInVertexIndex = 42;
+
+uint32_t floatBits(float f) {
+  uint32_t u;
+  std::memcpy(&u, &f, 4);
+  return u;
+}
+
+}  // namespace
+
+VertexAttribute VertexAttribute::fromFloats(int32_t location, uint32_t components, const std::vector<float>& values) {
+  VertexAttribute a;
+  a.location = location;
+  a.components = components;
+  a.words.resize(values.size());
+  std::transform(values.begin(), values.end(), a.words.begin(), floatBits);
+  return a;
+}
+
+const VaryingSlot* VertexOutputLayout::findLocation(int32_t location) const {
+  for (const VaryingSlot& v : varyings)
+    if (v.location == location) return &v;
+  return nullptr;
+}
+
+VertexStage::VertexStage(std::shared_ptr<const interp::Module> module) : module_(module), batch_(module) {
+  for (const interp::InterfaceVariable& v : module_->outputs) {
+    if (v.builtIn == kBuiltInPosition) position_ = &v;
+    else if (v.builtIn == kBuiltInClipDistance) clipDistance_ = &v;
+    else if (v.builtIn == kBuiltInPointSize) pointSize_ = &v;
+    else if (v.builtIn < 0) locationOutputs_.push_back(&v);
+  }
+  layout_.clip.clipDistanceCount = clipDistance_ ? std::min(clipDistance_->words, kMaxClipDistances) : 0;
+  uint32_t offset = layout_.clip.varyingOffset();
+  if (pointSize_) layout_.pointSizeOffset = int32_t(offset++);
+  for (const interp::InterfaceVariable* v : locationOutputs_)
+    for (const interp::InterfaceVariable::Slot& s : v->slots) {
+      layout_.varyings.push_back({s.location, v->component, s.words, offset, v->name});
+      offset += s.words;
+    }
+  layout_.clip.varyingCount = offset - layout_.clip.varyingOffset();
+}
+
+void VertexStage::fillInputs(const std::vector<VertexAttribute>& attributes, uint32_t first, uint32_t count) {
+  using interp::kLanes;
+  for (const interp::InterfaceVariable& in : module_->inputs) {
+    uint32_t* dst = batch_.words(in.memoryOffset);
+    if (in.builtIn >= 0) {
+      // gl_VertexIndex / gl_VertexID count from 0; other built-ins (gl_InstanceIndex: one
+      // instance) are 0.
+      bool isIndex = in.builtIn == kBuiltInVertexIndex || in.builtIn == kBuiltInVertexId;
+      for (uint32_t l = 0; l < kLanes; ++l) dst[l] = isIndex ? first + std::min(l, count - 1) : 0u;
+      continue;
+    }
+    for (const interp::InterfaceVariable::Slot& s : in.slots) {
+      const VertexAttribute* a = nullptr;
+      for (const VertexAttribute& cand : attributes)
+        if (cand.location == s.location) a = &cand;
+      for (uint32_t c = 0; c < s.words; ++c) {
+        uint32_t fallback = (c == 3 && in.scalar == interp::ScalarKind::Float) ? floatBits(1.0f) : (c == 3 ? 1u : 0u);
+        uint32_t* comp = dst + (s.firstWord + c) * kLanes;
+        for (uint32_t l = 0; l < kLanes; ++l) {
+          // Lanes past `count` repeat the last vertex: they run but are never read.
+          size_t vtx = first + std::min(l, count - 1);
+          bool have = a && c < a->components && (vtx + 1) * a->components <= a->words.size();
+          comp[l] = have ? a->words[vtx * a->components + c] : fallback;
+        }
+      }
+    }
+  }
+}
+
+void VertexStage::readOutputs(uint32_t first, uint32_t count, std::vector<float>& records) const {
+  using interp::kLanes;
+  const uint32_t stride = layout_.clip.stride();
+  auto copy = [&](const interp::InterfaceVariable* v, uint32_t firstWord, uint32_t words, uint32_t offset) {
+    const float* src = batch_.floats(v->memoryOffset + firstWord * kLanes);
+    for (uint32_t l = 0; l < count; ++l)
+      for (uint32_t c = 0; c < words; ++c) records[size_t(first + l) * stride + offset + c] = src[c * kLanes + l];
+  };
+  if (position_) copy(position_, 0, 4, 0);
+  if (clipDistance_) copy(clipDistance_, 0, layout_.clip.clipDistanceCount, 4);
+  if (pointSize_) copy(pointSize_, 0, 1, uint32_t(layout_.pointSizeOffset));
+  size_t slot = 0;
+  for (const interp::InterfaceVariable* v : locationOutputs_)
+    for (const interp::InterfaceVariable::Slot& s : v->slots) copy(v, s.firstWord, s.words, layout_.varyings[slot++].offset);
+}
+
+interp::RunResult VertexStage::run(const std::vector<VertexAttribute>& attributes, uint32_t vertexCount,
+                                   std::vector<float>& records) {
+  using interp::kLanes;
+  // A vertex whose shader never writes gl_Position is at the clip-space origin, w = 0: the
+  // clipper's w guard then drops it.
+  records.assign(size_t(vertexCount) * layout_.clip.stride(), 0.0f);
+  for (uint32_t first = 0; first < vertexCount; first += uint32_t(kLanes)) {
+    uint32_t count = std::min(uint32_t(kLanes), vertexCount - first);
+    fillInputs(attributes, first, count);
+    interp::LaneMask lanes = count == kLanes ? interp::kAllLanes : (1u << count) - 1u;
+    interp::RunResult r = batch_.run(lanes);
+    if (!r.ok) return r;
+    readOutputs(first, count, records);
+  }
+  return {};
+}
+
+}  // namespace pipette::pipeline

@@ -1,0 +1,69 @@
+// The vertex stage: feeds vertex attributes (by location) and gl_VertexIndex into the
+// interpreter 16 vertices a batch, and collects gl_Position, gl_ClipDistance, gl_PointSize and
+// the location outputs into one float record per vertex, in the clipper's layout.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "interpreter/batch.hpp"
+#include "interpreter/module.hpp"
+#include "pipeline/clipper.hpp"
+
+namespace pipette::pipeline {
+
+// One vertex attribute stream: `components` 32-bit words a vertex (float bits, or int bits for
+// integer inputs). Components the shader reads beyond them default to (0, 0, 0, 1), as in GL.
+struct VertexAttribute {
+  int32_t location = 0;
+  uint32_t components = 4;
+  std::vector<uint32_t> words;  // vertexCount * components
+  static VertexAttribute fromFloats(int32_t location, uint32_t components, const std::vector<float>& values);
+};
+
+// Where a vertex output landed in the record: `words` words from `offset`.
+struct VaryingSlot {
+  int32_t location = 0;
+  uint32_t component = 0;
+  uint32_t words = 0;
+  uint32_t offset = 0;  // float index into the vertex record
+  std::string name;
+};
+
+// The record: ClipVertexLayout (position, clip distances, then varyings), where the varyings
+// region holds gl_PointSize first (when written) and then every location output.
+struct VertexOutputLayout {
+  ClipVertexLayout clip;
+  int32_t pointSizeOffset = -1;  // float index, or -1 when the shader does not write it
+  std::vector<VaryingSlot> varyings;
+  const VaryingSlot* findLocation(int32_t location) const;
+};
+
+class VertexStage {
+ public:
+  explicit VertexStage(std::shared_ptr<const interp::Module> module);
+
+  const VertexOutputLayout& layout() const { return layout_; }
+  // For binding uniforms and images before run().
+  interp::Batch& batch() { return batch_; }
+
+  // Shades vertices 0 .. vertexCount-1 into `records` (vertexCount * stride floats). Stops at
+  // the first batch that fails (instruction budget) and returns its error.
+  interp::RunResult run(const std::vector<VertexAttribute>& attributes, uint32_t vertexCount,
+                        std::vector<float>& records);
+
+ private:
+  void fillInputs(const std::vector<VertexAttribute>& attributes, uint32_t first, uint32_t count);
+  void readOutputs(uint32_t first, uint32_t count, std::vector<float>& records) const;
+
+  std::shared_ptr<const interp::Module> module_;
+  interp::Batch batch_;
+  VertexOutputLayout layout_;
+  const interp::InterfaceVariable* position_ = nullptr;
+  const interp::InterfaceVariable* clipDistance_ = nullptr;
+  const interp::InterfaceVariable* pointSize_ = nullptr;
+  std::vector<const interp::InterfaceVariable*> locationOutputs_;
+};
+
+}  // namespace pipette::pipeline
