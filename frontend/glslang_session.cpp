@@ -38,8 +38,9 @@ GlslangSession::GlslangSession(const ShaderSource& source, const SourceText& tex
   stage_ = stage;
   shader_ = std::make_unique<glslang::TShader>(stage);
   // glslang keeps these pointers until parse(), so they live in the session.
-  string_ = text_.text().c_str();
-  length_ = static_cast<int>(text_.text().size());
+  compiledText_ = textForGlslang(plan_, text_.text());
+  string_ = compiledText_.c_str();
+  length_ = static_cast<int>(compiledText_.size());
   name_ = path_.c_str();
   shader_->setStringsWithLengthsAndNames(&string_, &length_, &name_, 1);
   shader_->setPreamble(plan_.preamble.c_str());

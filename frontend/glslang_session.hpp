@@ -43,6 +43,7 @@ class GlslangSession {
   const LoweringPlan& plan_;
   bool debugInfo_;
   int stage_;  // EShLanguage
+  std::string compiledText_;
   const char* string_ = nullptr;
   int length_ = 0;
   const char* name_ = nullptr;

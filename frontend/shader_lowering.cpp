@@ -81,6 +81,7 @@ LoweringPlan planLowering(const VersionDirective& version, ShaderStage stage, st
   } else if (!version.es && (!version.present || version.number < 330 || version.profile == "compatibility")) {
     plan.forceVersion = true, plan.version = std::max(330, version.number), plan.es = false;
   }
+  if (plan.forceVersion && version.present) plan.commentOutLine = version.line;
   UsageScan scan = scanUsage(text);
   std::set<const LegacyBuiltin*> used;
   for (const LegacyBuiltin& b : legacyBuiltins())
@@ -92,6 +93,20 @@ LoweringPlan planLowering(const VersionDirective& version, ShaderStage stage, st
     if (scan.identifiers.count(b.glName)) plan.legacyNames.emplace_back(b.glName);
   }
   return plan;
+}
+
+std::string textForGlslang(const LoweringPlan& plan, std::string_view text) {
+  std::string out(text);
+  if (plan.commentOutLine <= 0) return out;
+  size_t start = 0;
+  for (int line = 1; line < plan.commentOutLine && start != std::string::npos; ++line) {
+    start = out.find('\n', start);
+    if (start != std::string::npos) ++start;
+  }
+  if (start == std::string::npos) return out;
+  size_t hash = out.find('#', start);
+  if (hash != std::string::npos) out.insert(hash, "//");  // "#version 100" -> "//#version 100"
+  return out;
 }
 
 }  // namespace pipette::frontend

@@ -15,6 +15,7 @@ struct LoweringPlan {
   bool forceVersion = false;  // parse at (version, es) instead of the #version written
   int version = 0;
   bool es = false;
+  int commentOutLine = 0;                // the #version line glslang must not see (forced versions)
   std::string preamble;                  // read by glslang before the student's first line
   std::vector<std::string> legacyNames;  // legacy gl_ names (and functions) the shader uses
 };
@@ -23,5 +24,9 @@ struct LoweringPlan {
 // GLSL ES 1.00 and 3.00 as 3.10 es. Legacy names, `attribute` and `varying` are macros in any
 // dialect, so `#version 330 core` with gl_FragColor or texture2D compiles too.
 LoweringPlan planLowering(const VersionDirective& version, ShaderStage stage, std::string_view text);
+
+// The text glslang reads: the student's, with the #version line turned into a comment when the
+// version is forced (else glslang insists it come first, before the preamble and any comment).
+std::string textForGlslang(const LoweringPlan& plan, std::string_view text);
 
 }  // namespace pipette::frontend
