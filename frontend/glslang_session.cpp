@@ -50,7 +50,10 @@ GlslangSession::GlslangSession(const ShaderSource& source, const SourceText& tex
   shader_->setEnvInputVulkanRulesRelaxed();
   shader_->setAutoMapLocations(true);
   shader_->setAutoMapBindings(true);
-  shader_->setDebugInfo(debugInfo);
+  // Not shader_->setDebugInfo(): in glslang 12 it makes the parser emit lexical-scope nodes
+  // that GlslangToSpv then turns into NonSemantic debug scopes without having started them,
+  // and crashes (a function with an early `return` inside braces is enough). OpLine and
+  // OpSource come from SpvOptions::generateDebugInfo alone.
 }
 
 GlslangSession::~GlslangSession() {
