@@ -2,6 +2,8 @@
 // the caret lands under the right character whatever the terminal's tab width.
 #include "frontend/diagnostic.hpp"
 
+#include <algorithm>
+
 namespace pipette::frontend {
 
 const char* severityName(Severity severity) {
@@ -24,6 +26,22 @@ std::string caretLine(const std::string& sourceLine, int column) {
   return caret + '^';
 }
 
+// Very long lines (generated or minified code) are shown as a window around the column.
+constexpr int kMaxShownLine = 160;
+
+void appendSourceLine(std::string& out, const std::string& line, int column) {
+  if (static_cast<int>(line.size()) <= kMaxShownLine) {
+    out += line + "\n";
+    if (column > 0) out += caretLine(line, column) + "\n";
+    return;
+  }
+  int start = std::max(0, (column > 0 ? column - 1 : 0) - kMaxShownLine / 2);
+  std::string window = line.substr(start, kMaxShownLine);
+  std::string prefix = start > 0 ? "..." : "";
+  out += prefix + window + (start + kMaxShownLine < static_cast<int>(line.size()) ? "..." : "") + "\n";
+  if (column > 0) out += std::string(prefix.size(), ' ') + caretLine(window, column - start) + "\n";
+}
+
 }  // namespace
 
 std::string formatDiagnostic(const Diagnostic& d) {
@@ -36,10 +54,7 @@ std::string formatDiagnostic(const Diagnostic& d) {
   if (!out.empty()) out += " ";
   out += severityName(d.severity);
   out += ": " + d.message + "\n";
-  if (d.line > 0 && !d.sourceLineText.empty()) {
-    out += d.sourceLineText + "\n";
-    if (d.column > 0) out += caretLine(d.sourceLineText, d.column) + "\n";
-  }
+  if (d.line > 0 && !d.sourceLineText.empty()) appendSourceLine(out, d.sourceLineText, d.column);
   return out;
 }
 

@@ -74,6 +74,8 @@ Diagnostic toDiagnostic(RawMessage m, const GlslangLogContext& c) {
   std::string text = first == std::string::npos ? "" : m.body.substr(first);
   while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
   d.message = prettifyGlslangMessage(token.empty() ? text : "'" + token + "': " + text);
+  if (text.find("memory exhausted") != std::string::npos)
+    d.message = "the code nests too deeply for the parser (glslang: memory exhausted)";
   if (inPreamble) {
     d.message += " (in Pipette's legacy-GLSL preamble, line " + std::to_string(d.line) + ")";
     d.line = 0;

@@ -3,9 +3,27 @@
 
 #include <spirv-tools/libspirv.hpp>
 
+#include <algorithm>
+#include <vector>
+
 namespace pipette::frontend {
 
 namespace {
+
+// The validator's friendly-name table renames duplicate OpNames one suffix at a time, which is
+// quadratic: thousands of glslang's "param" temporaries took half a minute. Names do not affect
+// validity, so a copy without OpName/OpMemberName is validated.
+std::vector<uint32_t> withoutNames(std::span<const uint32_t> words) {
+  constexpr uint32_t kOpName = 5, kOpMemberName = 6;
+  std::vector<uint32_t> out(words.begin(), words.begin() + std::min<size_t>(5, words.size()));
+  for (size_t i = 5; i < words.size();) {
+    uint32_t op = words[i] & 0xffff, count = words[i] >> 16;
+    if (count == 0 || i + count > words.size()) return {words.begin(), words.end()};
+    if (op != kOpName && op != kOpMemberName) out.insert(out.end(), words.begin() + i, words.begin() + i + count);
+    i += count;
+  }
+  return out;
+}
 
 std::optional<Diagnostic> validateIn(spv_target_env env, std::span<const uint32_t> words, const std::string& path) {
   spvtools::SpirvTools tools(env);
@@ -14,7 +32,8 @@ std::optional<Diagnostic> validateIn(spv_target_env env, std::span<const uint32_
     messages += "\n  (word " + std::to_string(pos.index) + ") " + text;
   });
   spvtools::ValidatorOptions options;
-  if (tools.Validate(words.data(), words.size(), options)) return std::nullopt;
+  std::vector<uint32_t> unnamed = withoutNames(words);
+  if (tools.Validate(unnamed.data(), unnamed.size(), options)) return std::nullopt;
   Diagnostic d;
   d.severity = Severity::Error;
   d.file = path;
