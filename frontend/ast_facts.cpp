@@ -52,6 +52,18 @@ class FactCollector : public glslang::TIntermTraverser {
     if (fromStudent(loc)) g.line = loc.line, g.column = loc.column;
     g.explicitLocation = symbol.getQualifier().hasLocation();
     facts_.globals.push_back(std::move(g));
+    const glslang::TType& type = symbol.getType();
+    if (type.getBasicType() == glslang::EbtBlock && type.getQualifier().storage == glslang::EvqUniform)
+      recordBoolMembers(type, "", 0);
+  }
+
+  void recordBoolMembers(const glslang::TType& type, const std::string& prefix, int depth) {
+    if (!type.isStruct() || depth > 16) return;
+    for (const glslang::TTypeLoc& member : *type.getStruct()) {
+      std::string path = prefix + member.type->getFieldName().c_str();
+      if (member.type->getBasicType() == glslang::EbtBool) facts_.boolUniforms.push_back(path);
+      recordBoolMembers(*member.type, path + ".", depth + 1);
+    }
   }
 
   static constexpr size_t kNone = static_cast<size_t>(-1);

@@ -39,6 +39,9 @@ struct GlobalDeclaration {
 struct AstFacts {
   std::vector<FunctionFacts> functions;
   std::vector<GlobalDeclaration> globals;
+  // Bool members of uniform blocks ("uEnabled", "uLights.on"; no array indices), which SPIR-V
+  // stores as uint: reflection uses this to report them as bool again.
+  std::vector<std::string> boolUniforms;
 };
 
 AstFacts collectAstFacts(const glslang::TIntermediate& intermediate);

@@ -3,6 +3,7 @@
 // recursion), SPIR-V generation, validation, optional optimization, and reflection.
 #include "frontend/glsl_compiler.hpp"
 
+#include <algorithm>
 #include <exception>
 
 #include "frontend/ast_facts.hpp"
@@ -74,6 +75,20 @@ void annotateDeclarations(const AstFacts& facts, const SourceText& source, std::
   }
 }
 
+// SPIR-V keeps a uniform bool as a uint; restore the GLSL type the student declared.
+void restoreBoolUniforms(const AstFacts& facts, std::vector<UniformVariable>& uniforms) {
+  for (UniformVariable& u : uniforms) {
+    std::string path = u.name;
+    for (size_t open = path.find('['); open != std::string::npos; open = path.find('['))
+      path.erase(open, path.find(']', open) - open + 1);
+    if (!u.blockName.empty() && u.blockName != "gl_DefaultUniformBlock" && path.starts_with(u.blockName + "."))
+      path = path.substr(u.blockName.size() + 1);
+    if (std::find(facts.boolUniforms.begin(), facts.boolUniforms.end(), path) == facts.boolUniforms.end()) continue;
+    u.scalarKind = ScalarKind::Bool;
+    u.typeName = u.componentCount == 1 ? "bool" : "bvec" + std::to_string(u.componentCount);
+  }
+}
+
 bool finishSpirv(const CompileOptions& options, CompiledShader& out) {
   if (auto invalid = validateSpirv(out.spirv, out.path)) {
     out.diagnostics.push_back(*invalid);
@@ -108,6 +123,7 @@ void compileInto(const ShaderSource& src, const CompileOptions& options, Compile
   out.reflection = reflectSpirv(out.spirv);
   annotateDeclarations(facts, source, out.reflection.inputs);
   annotateDeclarations(facts, source, out.reflection.outputs);
+  restoreBoolUniforms(facts, out.reflection.uniforms);
   out.ok = !hasErrors(out.diagnostics);
 }
 
