@@ -84,8 +84,9 @@ class Renderer {
 
   DrawResult draw(const DrawCall& call, Framebuffer& framebuffer);
 
+  struct Scratch;  // per-draw arrays (defined in renderer.cpp)
+
  private:
-  struct Scratch;
   unsigned threads_;
   uint64_t budget_ = 1'000'000;
   std::vector<uint32_t>* overdraw_ = nullptr;

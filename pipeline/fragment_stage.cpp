@@ -1,0 +1,151 @@
+// Fragment stage: varyings into quad lanes, built-ins, one interpreter run per four quads.
+#include "pipeline/fragment_stage.hpp"
+
+#include <cstring>
+#include <spirv/unified1/spirv.hpp>
+
+namespace pipette::pipeline {
+
+namespace {
+
+using interp::kLanes;
+
+InterpolationMode modeOf(interp::Interpolation i) {
+  switch (i) {
+    case interp::Interpolation::Flat: return InterpolationMode::Flat;
+    case interp::Interpolation::NoPerspective: return InterpolationMode::NoPerspective;
+    default: return InterpolationMode::Smooth;
+  }
+}
+
+// The legacy colours follow glShadeModel(GL_FLAT); user varyings follow their qualifiers.
+bool followsShadeModel(const std::string& name) {
+  return name == "pipette_Color" || name == "pipette_SecondaryColor";
+}
+
+}  // namespace
+
+FragmentStage::FragmentStage(std::shared_ptr<const interp::Module> module, const VertexOutputLayout& vertexLayout,
+                             const frontend::LinkResult& link, const RasterState& raster)
+    : module_(module), batch_(module), twoSided_(raster.twoSidedColor) {
+  for (const interp::InterfaceVariable& v : module_->inputs) {
+    if (v.builtIn == spv::BuiltInFragCoord) fragCoord_ = &v;
+    else if (v.builtIn == spv::BuiltInFrontFacing) frontFacing_ = &v;
+    else if (v.builtIn == spv::BuiltInPointCoord) pointCoord_ = &v;
+  }
+  for (const interp::InterfaceVariable& v : module_->outputs) {
+    if (v.builtIn == spv::BuiltInFragDepth) fragDepth_ = &v;
+    if (v.builtIn >= 0) continue;
+    for (const interp::InterfaceVariable::Slot& s : v.slots) {
+      if (s.location < 0 || s.location >= int32_t(kMaxColorTargets)) continue;
+      if (colorSlots_.size() <= size_t(s.location)) colorSlots_.resize(s.location + 1);
+      colorSlots_[s.location] = {&v, s.firstWord, s.words};
+    }
+  }
+  bindVaryings(vertexLayout, link, raster);
+}
+
+void FragmentStage::bindVaryings(const VertexOutputLayout& layout, const frontend::LinkResult& link,
+                                 const RasterState& raster) {
+  auto recordOffset = [&](int32_t baseVertexLocation, int32_t delta) -> int32_t {
+    if (baseVertexLocation < 0) return -1;
+    const VaryingSlot* slot = layout.findLocation(baseVertexLocation + delta);
+    return slot ? int32_t(slot->offset) : -1;
+  };
+  for (const interp::InterfaceVariable& v : module_->inputs) {
+    if (v.builtIn >= 0) continue;
+    const frontend::VaryingLink* found = nullptr;
+    for (const frontend::VaryingLink& l : link.varyings)
+      if (l.fragmentInput == v.name) found = &l;
+    for (const interp::InterfaceVariable::Slot& s : v.slots) {
+      Varying var;
+      var.memoryOffset = v.memoryOffset + s.firstWord * uint32_t(kLanes);
+      var.words = s.words;
+      var.mode = (raster.flatShade && followsShadeModel(v.name)) ? InterpolationMode::Flat : modeOf(v.interpolation);
+      if (found) {
+        int32_t delta = s.location - found->fragmentLocation;
+        var.front = recordOffset(found->vertexLocation, delta);
+        var.back = recordOffset(found->backVertexLocation, delta);
+      }
+      varyings_.push_back(var);
+    }
+  }
+}
+
+void FragmentStage::loadQuad(uint32_t slot, const SetupTriangle& t, const Quad& q, const QuadBarycentrics& b,
+                             const float* records, uint32_t stride) {
+  const uint32_t laneBase = slot * kQuadLanes;
+  float values[4 * kQuadLanes];
+  for (const Varying& v : varyings_) {
+    float* dst = batch_.floats(v.memoryOffset);
+    int32_t offset = (!t.frontFacing && twoSided_ && v.back >= 0) ? v.back : v.front;
+    if (offset < 0) {  // nothing feeds it: zeros (the linker reports real mismatches)
+      for (uint32_t c = 0; c < v.words; ++c)
+        for (uint32_t l = 0; l < kQuadLanes; ++l) dst[c * kLanes + laneBase + l] = 0.0f;
+      continue;
+    }
+    std::array<const float*, 3> corners;
+    for (int i = 0; i < 3; ++i) corners[i] = records + size_t(t.vertex[i]) * stride + offset;
+    const float* provoking = records + size_t(t.provokingVertex) * stride + offset;
+    for (uint32_t first = 0; first < v.words; first += 4) {
+      uint32_t count = std::min(4u, v.words - first);
+      std::array<const float*, 3> c3 = {corners[0] + first, corners[1] + first, corners[2] + first};
+      interpolateVaryings(b, v.mode, c3, provoking + first, count, values);
+      for (uint32_t c = 0; c < count; ++c)
+        for (uint32_t l = 0; l < kQuadLanes; ++l)
+          dst[(first + c) * kLanes + laneBase + l] = values[c * kQuadLanes + l];
+    }
+  }
+  if (fragCoord_) {  // GL window coordinates: pixel centres, y up from the bottom row
+    float* dst = batch_.floats(fragCoord_->memoryOffset);
+    for (uint32_t l = 0; l < kQuadLanes; ++l) {
+      dst[0 * kLanes + laneBase + l] = float(quadLaneX(q.x, l)) + 0.5f;
+      dst[1 * kLanes + laneBase + l] = float(quadLaneY(q.y, l)) + 0.5f;
+      dst[2 * kLanes + laneBase + l] = b.z[l];
+      dst[3 * kLanes + laneBase + l] = b.oneOverW[l];
+    }
+  }
+  if (frontFacing_) {
+    uint32_t* dst = batch_.words(frontFacing_->memoryOffset);
+    for (uint32_t l = 0; l < kQuadLanes; ++l) dst[laneBase + l] = t.frontFacing ? 1u : 0u;
+  }
+  if (pointCoord_) {
+    float* dst = batch_.floats(pointCoord_->memoryOffset);
+    for (uint32_t l = 0; l < kQuadLanes; ++l) {
+      std::array<float, 2> pc = pointCoord(t, float(quadLaneX(q.x, l)) + 0.5f, float(quadLaneY(q.y, l)) + 0.5f);
+      dst[laneBase + l] = pc[0];
+      dst[kLanes + laneBase + l] = pc[1];
+    }
+  }
+}
+
+interp::RunResult FragmentStage::run(uint32_t slots, const std::array<uint8_t, interp::kQuadsPerBatch>& coverage) {
+  interp::LaneMask lanes = 0, helpers = 0;
+  for (uint32_t s = 0; s < slots; ++s) {
+    lanes |= 0xFu << (s * kQuadLanes);
+    helpers |= (~uint32_t(coverage[s]) & 0xFu) << (s * kQuadLanes);
+  }
+  batch_.setHelperLanes(helpers);
+  return batch_.run(lanes);
+}
+
+glm::vec4 FragmentStage::color(uint32_t location, uint32_t lane) const {
+  const ColorSlot& slot = colorSlots_[location];
+  const uint32_t* words = batch_.words(slot.variable->memoryOffset + slot.firstWord * uint32_t(kLanes));
+  glm::vec4 out(0.0f, 0.0f, 0.0f, 1.0f);
+  for (uint32_t c = 0; c < slot.words && c < 4; ++c) {
+    uint32_t w = words[c * kLanes + lane];
+    switch (slot.variable->scalar) {  // integer outputs into a float/unorm target: as values
+      case interp::ScalarKind::Int: out[c] = float(int32_t(w)); break;
+      case interp::ScalarKind::UInt: case interp::ScalarKind::Bool: out[c] = float(w); break;
+      default: std::memcpy(&out[c], &w, 4);
+    }
+  }
+  return out;
+}
+
+float FragmentStage::depth(uint32_t lane) const {
+  return batch_.floats(fragDepth_->memoryOffset)[lane];
+}
+
+}  // namespace pipette::pipeline

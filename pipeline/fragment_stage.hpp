@@ -1,0 +1,73 @@
+// The fragment stage: loads up to four 2x2 quads into one interpreter batch (varyings
+// interpolated at every lane, covered or not, so helper lanes give correct derivatives;
+// gl_FragCoord, gl_FrontFacing, gl_PointCoord), runs the fragment shader, and hands back
+// colours, depth and discards per lane.
+#pragma once
+#include <array>
+#include <memory>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "frontend/stage_linker.hpp"
+#include "interpreter/batch.hpp"
+#include "pipeline/interpolation.hpp"
+#include "pipeline/rasterizer.hpp"
+#include "pipeline/state.hpp"
+#include "pipeline/vertex_stage.hpp"
+
+namespace pipette::pipeline {
+
+class FragmentStage {
+ public:
+  FragmentStage(std::shared_ptr<const interp::Module> module, const VertexOutputLayout& vertexLayout,
+                const frontend::LinkResult& link, const RasterState& raster);
+
+  interp::Batch& batch() { return batch_; }
+  const interp::Module& module() const { return *module_; }
+
+  // Loads quad `q` of primitive `t`, with its barycentrics `b` (evaluateQuad), into quad slot
+  // `slot` (0 .. kQuadsPerBatch-1). `records` are the vertex records (stride floats each)
+  // the primitive's vertices index.
+  void loadQuad(uint32_t slot, const SetupTriangle& t, const Quad& q, const QuadBarycentrics& b,
+                const float* records, uint32_t stride);
+  // Runs the shader for the loaded slots; `coverage[slot]` is each quad's 4-bit mask.
+  interp::RunResult run(uint32_t slots, const std::array<uint8_t, interp::kQuadsPerBatch>& coverage);
+
+  bool discarded(uint32_t lane) const { return interp::laneIn(batch_.discardedLanes(), lane); }
+  // Colour output for location `location` (0 .. 7), or nullopt when the shader has none.
+  bool hasColorOutput(uint32_t location) const {
+    return location < colorSlots_.size() && colorSlots_[location].variable;
+  }
+  glm::vec4 color(uint32_t location, uint32_t lane) const;
+  bool writesDepth() const { return fragDepth_ != nullptr; }
+  float depth(uint32_t lane) const;
+  uint32_t colorLocations() const { return static_cast<uint32_t>(colorSlots_.size()); }
+
+ private:
+  struct Varying {
+    uint32_t memoryOffset;   // batch words of the fragment input slot
+    uint32_t words;
+    int32_t front = -1;      // float offset in the vertex record
+    int32_t back = -1;       // two-sided colour: the back-facing record offset
+    InterpolationMode mode;
+  };
+  void bindVaryings(const VertexOutputLayout& layout, const frontend::LinkResult& link, const RasterState& raster);
+
+  std::shared_ptr<const interp::Module> module_;
+  interp::Batch batch_;
+  std::vector<Varying> varyings_;
+  bool twoSided_ = false;
+  const interp::InterfaceVariable* fragCoord_ = nullptr;
+  const interp::InterfaceVariable* frontFacing_ = nullptr;
+  const interp::InterfaceVariable* pointCoord_ = nullptr;
+  const interp::InterfaceVariable* fragDepth_ = nullptr;
+  struct ColorSlot {
+    const interp::InterfaceVariable* variable = nullptr;
+    uint32_t firstWord = 0;
+    uint32_t words = 0;
+  };
+  std::vector<ColorSlot> colorSlots_;  // by location
+};
+
+}  // namespace pipette::pipeline

@@ -1,0 +1,287 @@
+// Renderer::draw(): the pipeline in stage order. Vertex stage and primitive set-up run on the
+// calling thread; tiles are shaded by `threads` workers, each with its own interpreter batch.
+// Within a tile, quads are shaded and merged in submission order, four quads per batch.
+#include "pipeline/renderer.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <thread>
+
+#include "pipeline/clipper.hpp"
+#include "pipeline/fragment_stage.hpp"
+#include "pipeline/interpolation.hpp"
+#include "pipeline/output_merger.hpp"
+#include "pipeline/primitive_assembly.hpp"
+#include "pipeline/rasterizer.hpp"
+#include "pipeline/triangle_setup.hpp"
+#include "pipeline/vertex_stage.hpp"
+
+namespace pipette::pipeline {
+
+struct Renderer::Scratch {
+  std::vector<float> records;
+  std::vector<uint32_t> vertexIds;
+  std::vector<AssembledPrimitive> primitives;
+  std::vector<SetupTriangle> triangles;
+  ClippedPolygon polygon;
+};
+
+namespace {
+
+std::string describeFailure(const interp::Module& module, const interp::RunResult& r, const char* stage) {
+  std::string where = module.describeLine(r.sourceLine);
+  return (where.empty() ? std::string(stage) + " shader" : where) + ": " + r.error;
+}
+
+void bindResources(interp::Batch& batch, const std::vector<UniformBinding>& uniforms,
+                   const std::vector<ImageBinding>& images) {
+  for (const UniformBinding& u : uniforms)
+    batch.bindBuffer(u.set, u.binding, std::as_bytes(std::span<const uint8_t>(u.bytes)));
+  for (const ImageBinding& i : images) batch.bindImage(i.set, i.binding, i.arrayIndex, i.image);
+}
+
+// Streams bound to vertex shader inputs: by name when the input exists, else by location.
+std::vector<VertexAttribute> fetchAttributes(const DrawCall& call, const interp::Module& vs) {
+  std::vector<VertexAttribute> out;
+  for (const AttributeStream& s : call.attributes) {
+    int32_t location = s.location;
+    if (!s.name.empty())
+      if (const interp::InterfaceVariable* in = vs.findInput(s.name)) location = in->location;
+    if (location < 0) continue;
+    VertexAttribute a;
+    a.location = location;
+    a.components = s.components;
+    if (s.integer) a.words.assign(s.ints.begin(), s.ints.end());
+    else a = VertexAttribute::fromFloats(location, s.components, s.floats);
+    out.push_back(std::move(a));
+  }
+  return out;
+}
+
+struct SetupContext {
+  const DrawCall& call;
+  const VertexOutputLayout& layout;
+  ScissorRect scissor;
+};
+
+void setupTriangleFrom(const SetupContext& c, std::vector<float>& records, std::array<uint32_t, 3> v,
+                       uint32_t provoking, std::vector<SetupTriangle>& out) {
+  const uint32_t stride = c.layout.clip.stride();
+  std::array<WindowVertex, 3> w;
+  for (int i = 0; i < 3; ++i)
+    w[i] = toWindow(records.data() + size_t(v[i]) * stride, c.call.state.viewport, c.call.state.depthRange);
+  if (auto t = setupTriangle(w, v, provoking, c.call.state.raster, c.scissor)) out.push_back(*t);
+}
+
+// Clipping and set-up of every assembled primitive. Clipped polygons append their new
+// vertices to `records` and are fanned from their first vertex; flat varyings keep the
+// original provoking vertex.
+void setupPrimitives(const SetupContext& c, Renderer::Scratch& s) {
+  const uint32_t stride = c.layout.clip.stride();
+  const RasterState& raster = c.call.state.raster;
+  Clipper clipper(c.layout.clip, raster.clipDistancesEnabled);
+  auto record = [&](uint32_t v) { return s.records.data() + size_t(v) * stride; };
+  auto appendPolygon = [&]() {
+    uint32_t base = static_cast<uint32_t>(s.records.size() / stride);
+    s.records.insert(s.records.end(), s.polygon.data.begin(), s.polygon.data.begin() + size_t(s.polygon.count) * stride);
+    return base;
+  };
+  s.triangles.clear();
+  for (const AssembledPrimitive& p : s.primitives) {
+    if (p.vertexCount == 3) {
+      ClipOutcome o = clipper.clipTriangle(record(p.vertex[0]), record(p.vertex[1]), record(p.vertex[2]), s.polygon);
+      if (o == ClipOutcome::Inside) setupTriangleFrom(c, s.records, p.vertex, p.provoking, s.triangles);
+      if (o != ClipOutcome::Clipped) continue;
+      uint32_t base = appendPolygon();
+      for (uint32_t i = 1; i + 1 < s.polygon.count; ++i)
+        setupTriangleFrom(c, s.records, {base, base + i, base + i + 1}, p.provoking, s.triangles);
+    } else if (p.vertexCount == 2) {
+      std::array<uint32_t, 2> v = {p.vertex[0], p.vertex[1]};
+      ClipOutcome o = clipper.clipLine(record(v[0]), record(v[1]), s.polygon);
+      if (o == ClipOutcome::Culled) continue;
+      if (o == ClipOutcome::Clipped) {
+        uint32_t base = appendPolygon();
+        v = {base, base + 1};
+      }
+      WindowVertex a = toWindow(record(v[0]), c.call.state.viewport, c.call.state.depthRange);
+      WindowVertex b = toWindow(record(v[1]), c.call.state.viewport, c.call.state.depthRange);
+      std::array<SetupTriangle, 2> parts;
+      uint32_t n = setupLine(a, b, raster.lineWidth, v[0], v[1], p.provoking, c.scissor, parts);
+      s.triangles.insert(s.triangles.end(), parts.begin(), parts.begin() + n);
+    } else {
+      if (!clipper.isPointVisible(record(p.vertex[0]))) continue;
+      float size = raster.pointSize;
+      if (raster.programPointSize && c.layout.pointSizeOffset >= 0) size = record(p.vertex[0])[c.layout.pointSizeOffset];
+      WindowVertex center = toWindow(record(p.vertex[0]), c.call.state.viewport, c.call.state.depthRange);
+      std::array<SetupTriangle, 2> parts;
+      uint32_t n = setupPoint(center, std::max(size, 1.0f), p.vertex[0], c.scissor, parts);
+      s.triangles.insert(s.triangles.end(), parts.begin(), parts.begin() + n);
+    }
+  }
+}
+
+// One worker's share of the fragment work: its own batch, quads and counters.
+struct TileWorker {
+  std::unique_ptr<FragmentStage> stage;
+  std::vector<Quad> quads;
+  DrawStats stats;
+  uint32_t failedTile = ~0u;
+  std::string error;
+};
+
+struct FragmentContext {
+  const DrawCall& call;
+  const Rasterizer& rasterizer;
+  const std::vector<SetupTriangle>& triangles;
+  const std::vector<float>& records;
+  uint32_t stride;
+  Framebuffer& framebuffer;
+  bool earlyDepth;
+  std::vector<uint32_t>* overdraw;
+};
+
+// Shades up to kQuadsPerBatch quads and merges their fragments in order.
+bool shadeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger, const Quad* quads, uint32_t count) {
+  FragmentStage& stage = *w.stage;
+  std::array<uint8_t, interp::kQuadsPerBatch> coverage{};
+  std::array<QuadBarycentrics, interp::kQuadsPerBatch> bary;
+  std::array<const Quad*, interp::kQuadsPerBatch> loaded{};
+  uint32_t slots = 0;
+  for (uint32_t i = 0; i < count; ++i) {
+    const Quad& q = quads[i];
+    const SetupTriangle& t = c.triangles[q.triangle];
+    evaluateQuad(t, q.x, q.y, bary[slots]);
+    uint8_t mask = q.coverage;
+    if (c.earlyDepth)  // the shader cannot change the outcome: test (and write) before shading
+      for (uint32_t l = 0; l < kQuadLanes; ++l)
+        if ((mask >> l) & 1u && !merger.testDepth(quadLaneX(q.x, l), quadLaneY(q.y, l), bary[slots].z[l]))
+          mask &= ~(1u << l);
+    if (!mask) continue;
+    coverage[slots] = mask;
+    loaded[slots] = &q;
+    stage.loadQuad(slots, t, q, bary[slots], c.records.data(), c.stride);
+    ++slots;
+  }
+  if (!slots) return true;
+  interp::RunResult r = stage.run(slots, coverage);
+  if (!r.ok) {
+    w.error = describeFailure(stage.module(), r, "fragment");
+    return false;
+  }
+  const uint32_t targets = std::min<uint32_t>(stage.colorLocations(), c.framebuffer.colorTargetCount());
+  for (uint32_t s = 0; s < slots; ++s)
+    for (uint32_t l = 0; l < kQuadLanes; ++l) {
+      if (!((coverage[s] >> l) & 1u)) continue;
+      const uint32_t lane = s * kQuadLanes + l;
+      const uint32_t x = quadLaneX(loaded[s]->x, l), y = quadLaneY(loaded[s]->y, l);
+      ++w.stats.fragmentsShaded;
+      if (c.overdraw) ++(*c.overdraw)[size_t(y) * c.framebuffer.width() + x];
+      if (stage.discarded(lane)) continue;
+      if (!c.earlyDepth && !merger.testDepth(x, y, stage.writesDepth() ? stage.depth(lane) : bary[s].z[l])) continue;
+      ++w.stats.fragmentsWritten;
+      for (uint32_t target = 0; target < targets; ++target)
+        if (stage.hasColorOutput(target)) merger.writeColor(target, x, y, stage.color(target, lane));
+    }
+  return true;
+}
+
+void shadeTile(const FragmentContext& c, TileWorker& w, uint32_t tile) {
+  w.quads.clear();
+  c.rasterizer.rasterizeTile(tile, c.triangles, w.quads);
+  OutputMerger merger(c.call.state, c.framebuffer);
+  for (size_t i = 0; i < w.quads.size(); i += interp::kQuadsPerBatch) {
+    uint32_t count = static_cast<uint32_t>(std::min<size_t>(interp::kQuadsPerBatch, w.quads.size() - i));
+    if (!shadeQuads(c, w, merger, w.quads.data() + i, count)) {
+      w.failedTile = tile;
+      return;
+    }
+  }
+}
+
+}  // namespace
+
+Renderer::Renderer(unsigned threads) : threads_(std::max(1u, threads)), scratch_(std::make_unique<Scratch>()) {}
+Renderer::~Renderer() = default;
+
+DrawResult Renderer::draw(const DrawCall& call, Framebuffer& framebuffer) {
+  DrawResult result;
+  if (!call.program || !call.program->vertex || !call.program->fragment) {
+    result.ok = false;
+    result.error = "draw call without a linked program";
+    return result;
+  }
+  const ShaderProgram& program = *call.program;
+  Scratch& s = *scratch_;
+  // Vertex stage: shade every vertex the draw can reference, once.
+  VertexStage vertexStage(program.vertex);
+  vertexStage.batch().setInstructionBudget(budget_);
+  bindResources(vertexStage.batch(), call.vertexUniforms, call.vertexImages);
+  s.vertexIds.clear();
+  uint32_t shadeCount = 0;
+  if (call.indices.empty()) {
+    for (uint32_t i = 0; i < call.vertexCount; ++i) s.vertexIds.push_back(call.firstVertex + i);
+    shadeCount = call.firstVertex + call.vertexCount;
+  } else {
+    size_t n = call.vertexCount ? std::min<size_t>(call.vertexCount, call.indices.size()) : call.indices.size();
+    s.vertexIds.assign(call.indices.begin(), call.indices.begin() + n);
+    for (uint32_t i : s.vertexIds) shadeCount = std::max(shadeCount, i + 1);
+  }
+  interp::RunResult vr = vertexStage.run(fetchAttributes(call, *program.vertex), shadeCount, s.records);
+  if (!vr.ok) {
+    result.ok = false;
+    result.error = describeFailure(*program.vertex, vr, "vertex");
+    return result;
+  }
+  result.stats.verticesShaded = shadeCount;
+  // Primitive assembly, clipping, set-up.
+  s.primitives.clear();
+  assemblePrimitives(call.state.topology, call.state.raster.provokingVertex, s.vertexIds, s.primitives);
+  result.stats.primitivesAssembled = s.primitives.size();
+  SetupContext setup{call, vertexStage.layout(),
+                     makeScissor(framebuffer.width(), framebuffer.height(), call.state.viewport)};
+  setupPrimitives(setup, s);
+  result.stats.trianglesRasterized = s.triangles.size();
+  // Rasterization and the fragment stage, tile by tile.
+  Rasterizer rasterizer(framebuffer.width(), framebuffer.height());
+  rasterizer.binTriangles(s.triangles);
+  const interp::Module& fs = *program.fragment;
+  FragmentContext fc{call, rasterizer, s.triangles, s.records, vertexStage.layout().clip.stride(), framebuffer,
+                     call.state.depth.testEnable && !fs.writesFragDepth && !fs.usesDiscard, overdraw_};
+  const unsigned workers = std::min<unsigned>(threads_, std::max(1u, rasterizer.tileCount()));
+  std::vector<TileWorker> tileWorkers(workers);
+  for (TileWorker& w : tileWorkers) {
+    w.stage = std::make_unique<FragmentStage>(program.fragment, vertexStage.layout(), program.link, call.state.raster);
+    w.stage->batch().setInstructionBudget(budget_);
+    bindResources(w.stage->batch(), call.fragmentUniforms, call.fragmentImages);
+  }
+  std::atomic<uint32_t> nextTile{0};
+  std::atomic<bool> failed{false};
+  auto work = [&](TileWorker& w) {
+    for (uint32_t tile; !failed && (tile = nextTile++) < rasterizer.tileCount();) {
+      shadeTile(fc, w, tile);
+      if (w.failedTile != ~0u) failed = true;
+    }
+  };
+  if (workers == 1) {
+    work(tileWorkers[0]);
+  } else {
+    std::vector<std::thread> threads;
+    for (unsigned i = 1; i < workers; ++i) threads.emplace_back(work, std::ref(tileWorkers[i]));
+    work(tileWorkers[0]);
+    for (std::thread& t : threads) t.join();
+  }
+  // Report the failure of the lowest tile, so the message does not depend on thread timing.
+  const TileWorker* first = nullptr;
+  for (const TileWorker& w : tileWorkers) {
+    result.stats.fragmentsShaded += w.stats.fragmentsShaded;
+    result.stats.fragmentsWritten += w.stats.fragmentsWritten;
+    if (w.failedTile != ~0u && (!first || w.failedTile < first->failedTile)) first = &w;
+  }
+  if (first) {
+    result.ok = false;
+    result.error = first->error;
+  }
+  return result;
+}
+
+}  // namespace pipette::pipeline

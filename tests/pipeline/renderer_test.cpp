@@ -1,0 +1,235 @@
+// The renderer end to end: GLSL compiled, drawn through every stage into a framebuffer, and
+// checked against values computed on the host (Blinn-Phong per pixel, depth order, full
+// coverage), and byte-identical across thread counts.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "frontend/uniform_data.hpp"
+#include "pipeline/image_io.hpp"
+#include "pipeline/mesh.hpp"
+#include "pipeline/renderer.hpp"
+
+namespace pipette::pipeline {
+namespace {
+
+ShaderProgram makeProgram(const std::string& vs, const std::string& fs) {
+  ProgramResult r = buildProgram({"test.vert", vs, frontend::ShaderStage::Vertex},
+                                 {"test.frag", fs, frontend::ShaderStage::Fragment});
+  EXPECT_TRUE(r.ok()) << frontend::formatDiagnostics(r.diagnostics);
+  return r.ok() ? std::move(*r.program) : ShaderProgram{};
+}
+
+UniformBinding uniforms(const frontend::UniformData& d) {
+  return {uint32_t(d.set()), uint32_t(d.binding()), d.bytes()};
+}
+
+const char* kFlatVs = R"(#version 330 core
+layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec3 aColor;
+out vec3 vColor;
+void main() { vColor = aColor; gl_Position = vec4(aPosition, 1.0); }
+)";
+const char* kFlatFs = R"(#version 330 core
+in vec3 vColor;
+out vec4 fragColor;
+void main() { fragColor = vec4(vColor, 1.0); }
+)";
+
+DrawCall quadDraw(const ShaderProgram& p, float z, glm::vec3 color) {
+  DrawCall call;
+  call.program = &p;
+  AttributeStream pos{"aPosition", 0, 3};
+  pos.floats = {-1, -1, z, 1, -1, z, -1, 1, z, 1, 1, z};
+  AttributeStream col{"aColor", 1, 3};
+  for (int i = 0; i < 4; ++i) col.floats.insert(col.floats.end(), {color.r, color.g, color.b});
+  call.attributes = {pos, col};
+  call.vertexCount = 4;
+  call.state.topology = PrimitiveTopology::TriangleStrip;
+  return call;
+}
+
+TEST(Renderer, FullScreenStripCoversEveryPixelOnce) {
+  ShaderProgram p = makeProgram(kFlatVs, kFlatFs);
+  ASSERT_TRUE(p.vertex);
+  Framebuffer fb({33, 17, {ColorFormat::Rgba8Unorm}, true});
+  fb.clearColor(glm::vec4(0.0f));
+  Renderer renderer;
+  std::vector<uint32_t> overdraw(33 * 17, 0);
+  renderer.setOverdrawCounters(&overdraw);
+  DrawCall call = quadDraw(p, 0.0f, {0.25f, 0.5f, 1.0f});
+  call.state.viewport = {0, 0, 33, 17};
+  DrawResult r = renderer.draw(call, fb);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.stats.fragmentsShaded, 33u * 17u);
+  for (uint32_t y = 0; y < 17; ++y)
+    for (uint32_t x = 0; x < 33; ++x) {
+      EXPECT_EQ(overdraw[y * 33 + x], 1u) << x << "," << y;
+      glm::vec4 c = fb.colorTarget(0).loadPixel(x, y);
+      EXPECT_NEAR(c.r, 64 / 255.0f, 1e-6f);
+      EXPECT_NEAR(c.b, 1.0f, 1e-6f);
+    }
+}
+
+TEST(Renderer, DepthTestKeepsTheNearerSurfaceInEitherOrder) {
+  ShaderProgram p = makeProgram(kFlatVs, kFlatFs);
+  ASSERT_TRUE(p.vertex);
+  for (int order = 0; order < 2; ++order) {
+    Framebuffer fb({16, 16, {ColorFormat::Rgba8Unorm}, true});
+    fb.clearColor(glm::vec4(0.0f));
+    fb.clearDepth(1.0f);
+    Renderer renderer;
+    DrawCall nearQuad = quadDraw(p, -0.5f, {1, 0, 0}), farQuad = quadDraw(p, 0.5f, {0, 1, 0});
+    for (DrawCall* c : {&nearQuad, &farQuad}) {
+      c->state.viewport = {0, 0, 16, 16};
+      c->state.depth.testEnable = true;
+    }
+    ASSERT_TRUE(renderer.draw(order ? farQuad : nearQuad, fb).ok);
+    ASSERT_TRUE(renderer.draw(order ? nearQuad : farQuad, fb).ok);
+    glm::vec4 c = fb.colorTarget(0).loadPixel(7, 9);
+    EXPECT_EQ(c, glm::vec4(1, 0, 0, 1)) << "order " << order;
+    EXPECT_NEAR(fb.depthBuffer().load(7, 9), 0.25f, 1e-6f);
+  }
+}
+
+// Phong: target 0 gets the shaded colour, target 1 (float) the interpolated normal and
+// position the shader used. The host evaluates Blinn-Phong on those and must agree within
+// 1/255 at every covered pixel.
+const char* kPhongVs = R"(#version 330 core
+layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec3 aNormal;
+uniform mat4 uModelView;
+uniform mat4 uProjection;
+out vec3 vNormal;
+out vec3 vPosition;
+void main() {
+  vec4 p = uModelView * vec4(aPosition, 1.0);
+  vPosition = p.xyz;
+  vNormal = mat3(uModelView) * aNormal;
+  gl_Position = uProjection * p;
+}
+)";
+const char* kPhongFs = R"(#version 330 core
+in vec3 vNormal;
+in vec3 vPosition;
+layout(location = 0) out vec4 fragColor;
+layout(location = 1) out vec4 normalOut;
+layout(location = 2) out vec4 positionOut;
+uniform vec3 uLightDir;
+uniform float uShininess;
+void main() {
+  vec3 n = normalize(vNormal);
+  vec3 l = normalize(uLightDir);
+  vec3 v = normalize(-vPosition);
+  vec3 h = normalize(l + v);
+  float diffuse = max(dot(n, l), 0.0);
+  float specular = pow(max(dot(n, h), 0.0), uShininess);
+  fragColor = vec4(vec3(0.1) + 0.6 * diffuse + vec3(specular), 1.0);
+  normalOut = vec4(vNormal, 0.0);
+  positionOut = vec4(vPosition, 0.0);
+}
+)";
+
+struct PhongScene {
+  ShaderProgram program;
+  Mesh mesh;
+  DrawCall call;
+  glm::vec3 lightDir{0.4f, 0.7f, 0.6f};
+  float shininess = 40.0f;
+};
+
+void preparePhong(PhongScene& s, uint32_t size) {
+  s.program = makeProgram(kPhongVs, kPhongFs);
+  s.mesh = makeUvSphere(24, 48);
+  DrawCall& call = s.call;
+  call.program = &s.program;
+  AttributeStream pos{"aPosition", 0, 3}, nrm{"aNormal", 1, 3};
+  for (const MeshVertex& v : s.mesh.vertices) {
+    pos.floats.insert(pos.floats.end(), {v.position.x, v.position.y, v.position.z});
+    nrm.floats.insert(nrm.floats.end(), {v.normal.x, v.normal.y, v.normal.z});
+  }
+  call.attributes = {pos, nrm};
+  call.indices = s.mesh.indices;
+  call.state.viewport = {0, 0, int32_t(size), int32_t(size)};
+  call.state.depth.testEnable = true;
+  glm::mat4 modelView = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -3));
+  glm::mat4 projection = glm::perspective(0.8f, 1.0f, 0.5f, 10.0f);
+  frontend::UniformData vu(s.program.vertexShader.reflection), fu(s.program.fragmentShader.reflection);
+  EXPECT_TRUE(vu.set("uModelView", std::span<const float>(glm::value_ptr(modelView), 16)));
+  EXPECT_TRUE(vu.set("uProjection", std::span<const float>(glm::value_ptr(projection), 16)));
+  EXPECT_TRUE(fu.set("uLightDir", std::span<const float>(glm::value_ptr(s.lightDir), 3)));
+  EXPECT_TRUE(fu.set("uShininess", std::span<const float>(&s.shininess, 1)));
+  call.vertexUniforms = {uniforms(vu)};
+  call.fragmentUniforms = {uniforms(fu)};
+}
+
+TEST(Renderer, PhongPixelsMatchBlinnPhongOnTheHost) {
+  PhongScene s;
+  preparePhong(s, 96);
+  ASSERT_TRUE(s.program.vertex);
+  Framebuffer fb({96, 96, {ColorFormat::Rgba8Unorm, ColorFormat::Rgba32Float, ColorFormat::Rgba32Float}, true});
+  fb.clearColor(glm::vec4(0.0f));
+  fb.clearDepth(1.0f);
+  Renderer renderer;
+  DrawResult r = renderer.draw(s.call, fb);
+  ASSERT_TRUE(r.ok) << r.error;
+  uint32_t checked = 0;
+  for (uint32_t y = 0; y < 96; y += 3)
+    for (uint32_t x = 0; x < 96; x += 3) {
+      glm::vec4 n4 = fb.colorTarget(1).loadPixel(x, y), p4 = fb.colorTarget(2).loadPixel(x, y);
+      if (glm::length(glm::vec3(n4)) == 0.0f) continue;  // background
+      glm::vec3 n = glm::normalize(glm::vec3(n4)), l = glm::normalize(s.lightDir);
+      glm::vec3 h = glm::normalize(l + glm::normalize(-glm::vec3(p4)));
+      float diffuse = std::max(glm::dot(n, l), 0.0f);
+      float specular = std::pow(std::max(glm::dot(n, h), 0.0f), s.shininess);
+      float expected = std::min(1.0f, 0.1f + 0.6f * diffuse + specular);
+      glm::vec4 c = fb.colorTarget(0).loadPixel(x, y);
+      EXPECT_NEAR(c.r, expected, 1.0f / 255.0f) << x << "," << y;
+      ++checked;
+    }
+  EXPECT_GT(checked, 300u);  // the sphere covers a good part of the image
+}
+
+TEST(Renderer, ImageIsByteIdenticalForAnyThreadCount) {
+  PhongScene s;
+  preparePhong(s, 160);
+  ASSERT_TRUE(s.program.vertex);
+  std::vector<uint8_t> reference;
+  for (unsigned threads : {1u, 2u, 3u}) {
+    Framebuffer fb({160, 160, {ColorFormat::Rgba8Unorm}, true});
+    fb.clearColor(glm::vec4(0.2f));
+    fb.clearDepth(1.0f);
+    Renderer renderer(threads);
+    ASSERT_TRUE(renderer.draw(s.call, fb).ok);
+    std::vector<uint8_t> bytes = fb.colorTarget(0).readRgba8();
+    if (reference.empty()) reference = bytes;
+    else EXPECT_EQ(bytes, reference) << threads << " threads";
+  }
+}
+
+TEST(Renderer, RunawayFragmentShaderStopsWithItsLine) {
+  ShaderProgram p = makeProgram(kFlatVs, R"(#version 330 core
+in vec3 vColor;
+out vec4 fragColor;
+void main() {
+  float x = 0.0;
+  while (vColor.r < 2.0) { x += 1.0; }
+  fragColor = vec4(x);
+}
+)");
+  ASSERT_TRUE(p.vertex);
+  Framebuffer fb({8, 8, {ColorFormat::Rgba8Unorm}, false});
+  Renderer renderer;
+  renderer.setInstructionBudget(100000);
+  DrawCall call = quadDraw(p, 0.0f, {0.5f, 0.5f, 0.5f});
+  call.state.viewport = {0, 0, 8, 8};
+  DrawResult r = renderer.draw(call, fb);
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.error.rfind("test.frag:6", 0), 0u) << r.error;
+}
+
+}  // namespace
+}  // namespace pipette::pipeline
