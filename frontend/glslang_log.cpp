@@ -44,6 +44,17 @@ int takeLocation(std::string& body, const std::string& path, bool& inPreamble) {
   return 0;
 }
 
+// glslang names some operators by word; the student wrote the symbol.
+std::string sourceToken(const std::string& token) {
+  static const std::pair<const char*, const char*> kWords[] = {
+      {"assign", "="}, {"add", "+"}, {"subtract", "-"}, {"multiply", "*"}, {"divide", "/"},
+      {"add assign", "+="}, {"subtract assign", "-="}, {"multiply assign", "*="}, {"divide assign", "/="},
+      {"Negate value", "-"}, {"Negate conditional", "!"}, {"Bitwise not", "~"}, {"[]", "["}};
+  for (auto [word, symbol] : kWords)
+    if (token == word) return symbol;
+  return token;
+}
+
 // Splits ` 'token' : message` into token and message.
 std::string takeToken(std::string& body) {
   size_t start = body.find_first_not_of(' ');
@@ -69,7 +80,7 @@ Diagnostic toDiagnostic(RawMessage m, const GlslangLogContext& c) {
   d.file = c.path;
   bool inPreamble = false;
   d.line = takeLocation(m.body, c.path, inPreamble);
-  std::string token = takeToken(m.body);
+  std::string token = sourceToken(takeToken(m.body));
   size_t first = m.body.find_first_not_of(' ');
   std::string text = first == std::string::npos ? "" : m.body.substr(first);
   while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();

@@ -1,0 +1,93 @@
+// `pipette compile` end to end (the stand-alone build of runCompile): exit codes, diagnostics
+// on stderr, --disasm, --reflect, --stage, link errors across two files, unreadable files.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+namespace {
+
+struct CliRun {
+  int status = -1;
+  std::string out;  // stdout and stderr, stderr marked by the redirection order
+};
+
+CliRun run(const std::string& args, bool stderrOnly = false) {
+  std::string command = std::string("cd ") + PIPETTE_SOURCE_DIR + " && " + PIPETTE_COMPILE_CLI + " " + args +
+                        (stderrOnly ? " 2>&1 >/dev/null" : " 2>&1");
+  CliRun r;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buffer;
+  size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
+  int status = pclose(pipe);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string writeTemp(const std::string& name, const std::string& text) {
+  std::string path = testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+}  // namespace
+
+TEST(CompileCommand, GoodPairSaysOk) {
+  CliRun r = run("shaders/examples/phong.vert shaders/examples/phong.frag");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(r.out, "ok\n");
+}
+
+TEST(CompileCommand, ErrorsGoToStderrWithExit1) {
+  std::string path = writeTemp("bad.frag", "#version 330 core\nout vec4 c;\nvoid main() {\n  c = vec3(1.0);\n}\n");
+  CliRun r = run(path, true);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("bad.frag:4:5: error: '=': cannot convert from 'vec3' to 'vec4'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  c = vec3(1.0);\n    ^\n"), std::string::npos) << r.out;
+}
+
+TEST(CompileCommand, LinkErrorNamesBothFiles) {
+  std::string vs = writeTemp("link.vert", "#version 330 core\nvoid main() { gl_Position = vec4(0.0); }\n");
+  std::string fs = writeTemp("link.frag", "#version 330 core\nin vec3 vColor;\nout vec4 c;\nvoid main() { c = vec4(vColor, 1.0); }\n");
+  CliRun r = run(vs + " " + fs);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("link.frag:2:9: error: 'vColor' is not written by the vertex shader"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("link.vert:2:6: note:"), std::string::npos) << r.out;
+}
+
+TEST(CompileCommand, DisasmAndReflect) {
+  CliRun d = run("shaders/examples/lambert.frag --disasm");
+  EXPECT_EQ(d.status, 0);
+  EXPECT_NE(d.out.find("OpEntryPoint Fragment %main \"main\""), std::string::npos) << d.out;
+  EXPECT_NE(d.out.find("OpLine"), std::string::npos);
+  CliRun r = run("shaders/examples/lambert.vert shaders/examples/lambert.frag --reflect");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("vec3 aPosition  location 0 explicit"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("uniform block gl_DefaultUniformBlock  set 0 binding 0"), std::string::npos);
+  EXPECT_NE(r.out.find("vNormal (location"), std::string::npos);
+}
+
+TEST(CompileCommand, StageFromOptionOrExtension) {
+  std::string glsl = writeTemp("shader.glsl", "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n");
+  CliRun missing = run(glsl);
+  EXPECT_EQ(missing.status, 1);
+  EXPECT_NE(missing.out.find("--stage"), std::string::npos);
+  EXPECT_EQ(run(glsl + " --stage frag").status, 0);
+  EXPECT_EQ(run(glsl + " --stage=frag --optimize").status, 0);
+  EXPECT_EQ(run(glsl + " --stage geometry").status, 1);
+}
+
+TEST(CompileCommand, UnreadableFileAndBadUsage) {
+  CliRun r = run("no/such/file.frag");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("no/such/file.frag: error: cannot read the file"), std::string::npos) << r.out;
+  EXPECT_EQ(run("").status, 1);
+  EXPECT_EQ(run("a.vert b.frag c.frag").status, 1);
+  EXPECT_EQ(run("--frobnicate shaders/examples/phong.frag").status, 1);
+  EXPECT_EQ(run("--help").status, 0);
+  EXPECT_EQ(run("shaders/examples/phong.frag shaders/examples/flat.frag").status, 1);  // two fragment shaders
+}
