@@ -97,6 +97,10 @@ void OutputMerger::writeColor(uint32_t target, uint32_t x, uint32_t y, const glm
   const ColorTargetState& ts = state_.targets[target];
   if (ts.writeMask == 0) return;
   ColorTarget& t = framebuffer_.colorTarget(target);
+  if (!ts.blend.enable && ts.writeMask == kColorWriteAll) {  // the common case: a plain store
+    t.storePixel(x, y, t.isUnorm() ? clamp01(color) : color);
+    return;
+  }
   glm::vec4 dst = t.loadPixel(x, y);
   glm::vec4 result;
   if (t.isUnorm())
