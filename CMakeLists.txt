@@ -45,6 +45,7 @@ include_directories(${CMAKE_SOURCE_DIR})
 add_subdirectory(interpreter)
 add_subdirectory(frontend)
 add_subdirectory(pipeline)
+add_subdirectory(bench)
 
 enable_testing()
 add_subdirectory(tests)

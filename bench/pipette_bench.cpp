@@ -1,0 +1,289 @@
+// pipette-bench: renders the reference scene (a UV sphere filling ~74% of the target, per-vertex
+// position/normal/colour, depth test on, culling off) with Pipette and with Mesa's llvmpipe in
+// the same run, and reports milliseconds per frame, their ratio, and how many pixels differ.
+// llvmpipe runs in a forked child per configuration, since LP_NUM_THREADS is read once per
+// process. Usage: pipette-bench [--scene flat|gouraud|phong] [--tris N] [--threads N]
+// [--size WxH] [--frames N] [--json] [--no-llvmpipe]; no selection runs every configuration.
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <malloc.h>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "bench/llvmpipe_renderer.hpp"
+#include "frontend/uniform_data.hpp"
+#include "pipeline/mesh.hpp"
+#include "pipeline/renderer.hpp"
+
+namespace {
+
+using namespace pipette;
+
+struct Config {
+  std::string scene;
+  uint32_t tris = 2000, threads = 1, width = 1024, height = 1024, frames = 5;
+};
+
+struct Scene {
+  pipeline::Mesh mesh;
+  std::string vertexSource, fragmentSource;
+  std::vector<bench::GlUniform> uniforms;
+};
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+// Camera 2.69 units from a unit sphere with a 45 degree field of view: the sphere's outline
+// has a radius of ~0.97 of the half-height, ~74% of a square target.
+Scene makeScene(const Config& c) {
+  Scene s;
+  s.mesh = pipeline::makeUvSphereWithTriangles(c.tris);
+  std::string dir = std::string(PIPETTE_SOURCE_DIR) + "/shaders/examples/";
+  s.vertexSource = readFile(dir + c.scene + ".vert");
+  s.fragmentSource = readFile(dir + c.scene + ".frag");
+  glm::mat4 model(1.0f);
+  glm::mat4 view = glm::lookAt(glm::vec3(0, 0, 2.69f), glm::vec3(0), glm::vec3(0, 1, 0));
+  glm::mat4 projection = glm::perspective(glm::radians(45.0f), float(c.width) / float(c.height), 0.1f, 10.0f);
+  glm::mat4 modelView = view * model;
+  glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(modelView)));
+  glm::vec3 lightDir = glm::normalize(glm::vec3(0.5f, 0.7f, 0.6f));
+  auto add = [&](const char* name, const float* v, size_t n) { s.uniforms.push_back({name, std::vector<float>(v, v + n)}); };
+  add("uModel", glm::value_ptr(model), 16);
+  add("uView", glm::value_ptr(view), 16);
+  add("uProjection", glm::value_ptr(projection), 16);
+  add("uModelView", glm::value_ptr(modelView), 16);
+  add("uNormalMatrix", glm::value_ptr(normalMatrix), 9);
+  add("uLightDir", glm::value_ptr(lightDir), 3);
+  const float lightColor[3] = {1.0f, 1.0f, 1.0f}, ambient[3] = {0.1f, 0.1f, 0.12f}, shininess = 48.0f;
+  const float camera[3] = {0.0f, 0.0f, 0.0f};
+  add("uLightColor", lightColor, 3);
+  add("uAmbient", ambient, 3);
+  add("uShininess", &shininess, 1);
+  add("uCameraPos", camera, 3);
+  return s;
+}
+
+struct Measurement {
+  double ms = 0;
+  std::vector<uint8_t> pixels;
+  std::string error;
+  long peakRssKb = 0;
+};
+
+Measurement measurePipette(const Config& c, const Scene& s) {
+  Measurement m;
+  pipeline::ProgramResult p = pipeline::buildProgram({c.scene + ".vert", s.vertexSource, frontend::ShaderStage::Vertex},
+                                                     {c.scene + ".frag", s.fragmentSource, frontend::ShaderStage::Fragment},
+                                                     {true, true});
+  if (!p.ok()) {
+    m.error = frontend::formatDiagnostics(p.diagnostics);
+    return m;
+  }
+  pipeline::DrawCall call;
+  call.program = &*p.program;
+  pipeline::AttributeStream pos{"", 0, 3}, nrm{"", 1, 3}, col{"", 2, 3};
+  for (const pipeline::MeshVertex& v : s.mesh.vertices) {
+    pos.floats.insert(pos.floats.end(), {v.position.x, v.position.y, v.position.z});
+    nrm.floats.insert(nrm.floats.end(), {v.normal.x, v.normal.y, v.normal.z});
+    col.floats.insert(col.floats.end(), {0.8f, 0.35f, 0.2f});
+  }
+  call.attributes = {pos, nrm, col};
+  call.indices = s.mesh.indices;
+  call.state.viewport = {0, 0, int32_t(c.width), int32_t(c.height)};
+  call.state.depth.testEnable = true;
+  for (int stage = 0; stage < 2; ++stage) {
+    const frontend::CompiledShader& shader = stage ? p.program->fragmentShader : p.program->vertexShader;
+    frontend::UniformData data(shader.reflection);
+    for (const bench::GlUniform& u : s.uniforms)
+      if (data.has(u.name)) data.set(u.name, std::span<const float>(u.values));
+    (stage ? call.fragmentUniforms : call.vertexUniforms).push_back({uint32_t(data.set()), uint32_t(data.binding()), data.bytes()});
+  }
+  pipeline::Framebuffer fb({c.width, c.height, {pipeline::ColorFormat::Rgba8Unorm}, true});
+  pipeline::Renderer renderer(c.threads);
+  std::vector<double> times;
+  for (uint32_t f = 0; f <= c.frames; ++f) {  // frame 0 warms caches and allocations
+    auto start = std::chrono::steady_clock::now();
+    fb.clearColor(glm::vec4(0.1f, 0.1f, 0.12f, 1.0f));
+    fb.clearDepth(1.0f);
+    pipeline::DrawResult r = renderer.draw(call, fb);
+    double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (!r.ok) {
+      m.error = r.error;
+      return m;
+    }
+    if (f) times.push_back(ms);
+  }
+  m.ms = median(times);
+  m.pixels = fb.colorTarget(0).readRgba8();
+  struct rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  m.peakRssKb = usage.ru_maxrss;
+  return m;
+}
+
+void runLlvmpipeChild(const Config& c, const Scene& s, int fd) {
+  setenv("LP_NUM_THREADS", std::to_string(c.threads).c_str(), 1);
+  setenv("EGL_PLATFORM", "surfaceless", 1);
+  mallopt(M_MMAP_THRESHOLD, 1000000000);  // reference.md: stable llvmpipe figures need these
+  mallopt(M_TRIM_THRESHOLD, 2000000000);
+  bench::LlvmpipeRenderer gl(c.width, c.height);
+  std::string error = gl.error();
+  double ms = 0;
+  std::vector<uint8_t> pixels(size_t(c.width) * c.height * 4, 0);
+  if (gl.ok() && gl.setProgram(s.vertexSource, s.fragmentSource)) {
+    bench::GlMesh mesh;
+    for (const pipeline::MeshVertex& v : s.mesh.vertices) {
+      mesh.positions.insert(mesh.positions.end(), {v.position.x, v.position.y, v.position.z});
+      mesh.normals.insert(mesh.normals.end(), {v.normal.x, v.normal.y, v.normal.z});
+      mesh.colors.insert(mesh.colors.end(), {0.8f, 0.35f, 0.2f});
+    }
+    mesh.indices = s.mesh.indices;
+    gl.setMesh(mesh);
+    gl.setUniforms(s.uniforms);
+    std::vector<double> times;
+    for (uint32_t f = 0; f <= c.frames; ++f) {
+      double t = gl.drawFrame();
+      if (f) times.push_back(t);
+    }
+    ms = median(times);
+    pixels = gl.readRgba8();
+  }
+  error = gl.error();
+  uint32_t length = uint32_t(error.size());
+  (void)!write(fd, &ms, sizeof ms);
+  (void)!write(fd, &length, sizeof length);
+  (void)!write(fd, error.data(), length);
+  for (size_t at = 0; at < pixels.size();) {
+    ssize_t n = write(fd, pixels.data() + at, pixels.size() - at);
+    if (n <= 0) break;
+    at += size_t(n);
+  }
+  close(fd);
+  _exit(0);
+}
+
+bool readAll(int fd, void* data, size_t size) {
+  for (size_t at = 0; at < size;) {
+    ssize_t n = read(fd, static_cast<char*>(data) + at, size - at);
+    if (n <= 0) return false;
+    at += size_t(n);
+  }
+  return true;
+}
+
+Measurement measureLlvmpipe(const Config& c, const Scene& s) {
+  Measurement m;
+  int fds[2];
+  if (pipe(fds) != 0) { m.error = "pipe failed"; return m; }
+  pid_t child = fork();
+  if (child == 0) {
+    close(fds[0]);
+    runLlvmpipeChild(c, s, fds[1]);
+  }
+  close(fds[1]);
+  uint32_t length = 0;
+  m.pixels.resize(size_t(c.width) * c.height * 4);
+  if (!readAll(fds[0], &m.ms, sizeof m.ms) || !readAll(fds[0], &length, sizeof length)) m.error = "llvmpipe child failed";
+  if (m.error.empty()) {
+    m.error.resize(length);
+    if (!readAll(fds[0], m.error.data(), length) || !readAll(fds[0], m.pixels.data(), m.pixels.size()))
+      m.error = "llvmpipe child failed";
+  }
+  close(fds[0]);
+  waitpid(child, nullptr, 0);
+  return m;
+}
+
+// Pixels where any channel differs by more than 1/255.
+uint64_t mismatchedPixels(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
+  if (a.size() != b.size()) return a.size() / 4;
+  uint64_t n = 0;
+  for (size_t i = 0; i < a.size(); i += 4) {
+    bool differ = false;
+    for (int c = 0; c < 4; ++c) differ |= std::abs(int(a[i + c]) - int(b[i + c])) > 1;
+    n += differ;
+  }
+  return n;
+}
+
+bool parseArgs(int argc, char** argv, std::vector<Config>& out, bool& json, bool& withLlvmpipe) {
+  std::vector<std::string> scenes = {"flat", "gouraud", "phong"};
+  std::vector<uint32_t> tris = {2000, 50000, 500000}, threads = {1, 2};
+  Config base;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
+    if (a == "--scene") scenes = {next()};
+    else if (a == "--tris") tris = {uint32_t(std::stoul(next()))};
+    else if (a == "--threads") threads = {uint32_t(std::stoul(next()))};
+    else if (a == "--frames") base.frames = uint32_t(std::stoul(next()));
+    else if (a == "--size") {
+      std::string v = next();
+      if (std::sscanf(v.c_str(), "%ux%u", &base.width, &base.height) != 2) return false;
+    } else if (a == "--json") json = true;
+    else if (a == "--no-llvmpipe") withLlvmpipe = false;
+    else return false;
+  }
+  for (const std::string& sc : scenes)
+    for (uint32_t t : tris)
+      for (uint32_t th : threads) {
+        Config c = base;
+        c.scene = sc;
+        c.tris = t;
+        c.threads = th;
+        out.push_back(c);
+      }
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<Config> configs;
+  bool json = false, withLlvmpipe = true;
+  if (!parseArgs(argc, argv, configs, json, withLlvmpipe)) {
+    std::fprintf(stderr, "usage: pipette-bench [--scene flat|gouraud|phong] [--tris N] [--threads N] "
+                         "[--size WxH] [--frames N] [--json] [--no-llvmpipe]\n");
+    return 2;
+  }
+  if (!json) std::printf("%-8s %8s %7s %12s %12s %7s %10s\n", "scene", "tris", "threads", "pipette ms", "llvmpipe ms", "ratio", "mismatch");
+  for (const Config& c : configs) {
+    Scene s = makeScene(c);
+    Measurement p = measurePipette(c, s);
+    Measurement l = withLlvmpipe ? measureLlvmpipe(c, s) : Measurement{};
+    if (!p.error.empty()) { std::fprintf(stderr, "pipette: %s\n", p.error.c_str()); return 1; }
+    if (!l.error.empty()) std::fprintf(stderr, "llvmpipe: %s\n", l.error.c_str());
+    uint64_t mismatch = withLlvmpipe && l.error.empty() ? mismatchedPixels(p.pixels, l.pixels) : 0;
+    double ratio = l.ms > 0 ? p.ms / l.ms : 0;
+    if (json)
+      std::printf("{\"scene\": \"%s\", \"tris\": %zu, \"threads\": %u, \"pipette_ms\": %.2f, \"llvmpipe_ms\": %.2f, "
+                  "\"ratio\": %.2f, \"mismatched_pixels\": %llu, \"pipette_peak_rss_mb\": %.1f}\n",
+                  c.scene.c_str(), s.mesh.triangleCount(), c.threads, p.ms, l.ms, ratio,
+                  (unsigned long long)mismatch, p.peakRssKb / 1024.0);
+    else
+      std::printf("%-8s %8zu %7u %12.2f %12.2f %7.2f %10llu\n", c.scene.c_str(), s.mesh.triangleCount(), c.threads,
+                  p.ms, l.ms, ratio, (unsigned long long)mismatch);
+    std::fflush(stdout);
+  }
+  return 0;
+}
