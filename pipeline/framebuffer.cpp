@@ -7,12 +7,6 @@
 
 namespace pipette::pipeline {
 
-uint8_t toUnorm8(float value) {
-  // `!(value > 0)` also catches NaN, which GL leaves undefined; 0 keeps output deterministic.
-  if (!(value > 0.0f)) return 0;
-  if (value >= 1.0f) return 255;
-  return uint8_t(value * 255.0f + 0.5f);
-}
 
 ColorTarget::ColorTarget(uint32_t width, uint32_t height, ColorFormat format)
     : width_(width), height_(height), format_(format) {
@@ -38,16 +32,6 @@ glm::vec4 ColorTarget::loadPixel(uint32_t x, uint32_t y) const {
   if (isUnorm())
     return glm::vec4(bytes_[i], bytes_[i + 1], bytes_[i + 2], bytes_[i + 3]) / 255.0f;
   return glm::vec4(floats_[i], floats_[i + 1], floats_[i + 2], floats_[i + 3]);
-}
-
-void ColorTarget::storePixel(uint32_t x, uint32_t y, const glm::vec4& color) {
-  size_t i = index(x, y);
-  for (int c = 0; c < 4; ++c) {
-    if (isUnorm())
-      bytes_[i + c] = toUnorm8(color[c]);
-    else
-      floats_[i + c] = color[c];
-  }
 }
 
 std::vector<uint8_t> ColorTarget::readRgba8() const {

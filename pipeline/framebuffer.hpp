@@ -13,6 +13,14 @@ namespace pipette::pipeline {
 
 enum class ColorFormat : uint8_t { Rgba8Unorm, Rgba32Float };
 
+// Clamp to [0, 1], then round to nearest; NaN (which GL leaves undefined) gives 0 so output
+// stays deterministic. Inline: it runs for every channel of every fragment.
+inline uint8_t toUnorm8(float value) {
+  if (!(value > 0.0f)) return 0;
+  if (value >= 1.0f) return 255;
+  return uint8_t(value * 255.0f + 0.5f);
+}
+
 // One colour attachment. RGBA8 stores bytes, RGBA32F stores floats; both are addressed by
 // window coordinates (x right, y up).
 class ColorTarget {
@@ -29,7 +37,14 @@ class ColorTarget {
   // The stored value as floats: unorm bytes become b/255.
   glm::vec4 loadPixel(uint32_t x, uint32_t y) const;
   // Stores `color`; RGBA8 clamps to [0,1] and rounds to nearest (toUnorm8).
-  void storePixel(uint32_t x, uint32_t y, const glm::vec4& color);
+  void storePixel(uint32_t x, uint32_t y, const glm::vec4& color) {
+    size_t i = index(x, y);
+    if (isUnorm()) {
+      for (int c = 0; c < 4; ++c) bytes_[i + c] = toUnorm8(color[c]);
+    } else {
+      for (int c = 0; c < 4; ++c) floats_[i + c] = color[c];
+    }
+  }
 
   // Raw storage, bottom row first, 4 channels a pixel. Only the one matching format() is filled.
   std::span<const uint8_t> bytes() const { return bytes_; }
@@ -92,6 +107,5 @@ class Framebuffer {
 
 // GL's float -> unorm8 conversion: clamp to [0,1], then round to nearest (f*255 + 0.5,
 // truncated). NaN becomes 0.
-uint8_t toUnorm8(float value);
 
 }  // namespace pipette::pipeline

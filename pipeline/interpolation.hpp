@@ -25,13 +25,46 @@ struct QuadBarycentrics {
   std::array<float, kQuadLanes> oneOverW{};  // gl_FragCoord.w = 1 / w_clip
 };
 
+inline float evaluatePlane(const PlaneEquation& p, float dx, float dy) { return p.value + p.dx * dx + p.dy * dy; }
+
 // Evaluates at the pixel centres (x + 1/2, y + 1/2) of the quad at (quadX, quadY).
-void evaluateQuad(const SetupTriangle& t, int32_t quadX, int32_t quadY, QuadBarycentrics& out);
+// Inline, like interpolateVaryings: both run for every quad.
+inline void evaluateQuad(const SetupTriangle& t, int32_t quadX, int32_t quadY, QuadBarycentrics& out) {
+  for (uint32_t lane = 0; lane < kQuadLanes; ++lane) {
+    // Offsets from the reference vertex are small, which keeps the float planes precise.
+    float dx = float(quadLaneX(quadX, lane)) + 0.5f - t.refX;
+    float dy = float(quadLaneY(quadY, lane)) + 0.5f - t.refY;
+    float l1 = evaluatePlane(t.lambda1, dx, dy), l2 = evaluatePlane(t.lambda2, dx, dy);
+    float l0 = 1.0f - l1 - l2;
+    out.linear[0][lane] = l0;
+    out.linear[1][lane] = l1;
+    out.linear[2][lane] = l2;
+    float q0 = l0 * t.vertexOneOverW[0], q1 = l1 * t.vertexOneOverW[1], q2 = l2 * t.vertexOneOverW[2];
+    float sum = q0 + q1 + q2;  // the 1/w plane, from the same barycentrics
+    float inv = sum != 0.0f ? 1.0f / sum : 0.0f;
+    out.perspective[0][lane] = q0 * inv;
+    out.perspective[1][lane] = q1 * inv;
+    out.perspective[2][lane] = q2 * inv;
+    out.z[lane] = evaluatePlane(t.z, dx, dy);
+    out.oneOverW[lane] = sum;
+  }
+}
 
 // Interpolates `count` components. v[i] points at the varyings of the triangle's vertex i
 // (ordered as t.vertex), `provoking` at the provoking vertex's. out[c * 4 + lane].
-void interpolateVaryings(const QuadBarycentrics& b, InterpolationMode mode, const std::array<const float*, 3>& v,
-                         const float* provoking, uint32_t count, float* out);
+inline void interpolateVaryings(const QuadBarycentrics& b, InterpolationMode mode,
+                                const std::array<const float*, 3>& v, const float* provoking, uint32_t count,
+                                float* out) {
+  if (mode == InterpolationMode::Flat) {
+    for (uint32_t c = 0; c < count; ++c)
+      for (uint32_t lane = 0; lane < kQuadLanes; ++lane) out[c * kQuadLanes + lane] = provoking[c];
+    return;
+  }
+  const auto& w = mode == InterpolationMode::Smooth ? b.perspective : b.linear;
+  for (uint32_t c = 0; c < count; ++c)
+    for (uint32_t lane = 0; lane < kQuadLanes; ++lane)
+      out[c * kQuadLanes + lane] = w[0][lane] * v[0][c] + w[1][lane] * v[1][c] + w[2][lane] * v[2][c];
+}
 
 // gl_PointCoord at a pixel centre: (0, 0) at the point's upper-left corner (GL's default
 // GL_POINT_SPRITE_COORD_ORIGIN = GL_UPPER_LEFT), (1, 1) at its lower-right.

@@ -98,7 +98,7 @@ void OutputMerger::writeColor(uint32_t target, uint32_t x, uint32_t y, const glm
   if (ts.writeMask == 0) return;
   ColorTarget& t = framebuffer_.colorTarget(target);
   if (!ts.blend.enable && ts.writeMask == kColorWriteAll) {  // the common case: a plain store
-    t.storePixel(x, y, t.isUnorm() ? clamp01(color) : color);
+    t.storePixel(x, y, color);  // unorm stores saturate (toUnorm8)
     return;
   }
   glm::vec4 dst = t.loadPixel(x, y);
