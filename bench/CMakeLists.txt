@@ -7,3 +7,7 @@ if(OpenGL_EGL_FOUND)
 else()
   message(STATUS "Mesa EGL not found: pipette-bench is not built (run scripts/setup.sh)")
 endif()
+
+add_executable(pipette-interp-bench interpreter_bench.cpp)
+target_link_libraries(pipette-interp-bench PRIVATE pipette_frontend pipette_interpreter)
+target_compile_definitions(pipette-interp-bench PRIVATE PIPETTE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

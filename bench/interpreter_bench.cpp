@@ -1,0 +1,70 @@
+// pipette-interp-bench: the interpreter alone on one fragment shader (default: the
+// Blinn-Phong shader of shaders/examples/phong.frag, optimized as `pipette render` runs it),
+// batches of 16 invocations with varied inputs, no rasterizer. Prints ns per invocation;
+// bench/callgrind_interpreter.sh runs it under callgrind for instructions per invocation.
+// Usage: pipette-interp-bench [FRAG] [--invocations N] [--unoptimized]
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "frontend/glsl_compiler.hpp"
+#include "frontend/uniform_data.hpp"
+#include "interpreter/batch.hpp"
+
+int main(int argc, char** argv) {
+  using namespace pipette;
+  std::string path = std::string(PIPETTE_SOURCE_DIR) + "/shaders/examples/phong.frag";
+  uint64_t invocations = 16'000'000;
+  bool optimize = true;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "--invocations" && i + 1 < argc) invocations = std::stoull(argv[++i]);
+    else if (a == "--unoptimized") optimize = false;
+    else path = a;
+  }
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  frontend::CompiledShader shader =
+      frontend::compileShader({path, text.str(), frontend::ShaderStage::Fragment}, {optimize, true});
+  if (!shader.ok) {
+    std::fprintf(stderr, "%s", frontend::formatDiagnostics(shader.diagnostics).c_str());
+    return 1;
+  }
+  interp::DecodeResult decoded = interp::decodeModule(shader.spirv);
+  if (decoded.error) {
+    std::fprintf(stderr, "%s\n", decoded.error->message.c_str());
+    return 1;
+  }
+  interp::Batch batch(decoded.module);
+  frontend::UniformData uniforms(shader.reflection);
+  const float lightDir[3] = {0.5f, 0.7f, 0.6f}, lightColor[3] = {1, 1, 1}, ambient[3] = {0.1f, 0.1f, 0.12f};
+  const float shininess = 48.0f;
+  if (uniforms.has("uLightDir")) uniforms.set("uLightDir", lightDir);
+  if (uniforms.has("uLightColor")) uniforms.set("uLightColor", lightColor);
+  if (uniforms.has("uAmbient")) uniforms.set("uAmbient", ambient);
+  if (uniforms.has("uShininess")) uniforms.set("uShininess", std::span<const float>(&shininess, 1));
+  batch.bindBuffer(uint32_t(uniforms.set()), uint32_t(uniforms.binding()),
+                   std::as_bytes(std::span<const uint8_t>(uniforms.bytes())));
+  // Inputs vary by lane (normals over a hemisphere, positions in front of the camera).
+  for (const interp::InterfaceVariable& v : decoded.module->inputs)
+    for (uint32_t c = 0; c < v.words; ++c)
+      for (uint32_t l = 0; l < interp::kLanes; ++l)
+        batch.floats(v.memoryOffset)[c * interp::kLanes + l] = (c == 2 ? -2.0f : 0.0f) + 0.05f * float((l * 7 + c * 3) % 11);
+  const uint64_t batches = invocations / interp::kLanes;
+  auto start = std::chrono::steady_clock::now();
+  for (uint64_t b = 0; b < batches; ++b) {
+    interp::RunResult r = batch.run(interp::kAllLanes);
+    if (!r.ok) {
+      std::fprintf(stderr, "%s\n", r.error.c_str());
+      return 1;
+    }
+  }
+  double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count();
+  std::printf("%s: %zu decoded instructions, %llu invocations, %.1f ns per invocation\n", path.c_str(),
+              decoded.module->instructions.size(), (unsigned long long)(batches * interp::kLanes),
+              ns / double(batches * interp::kLanes));
+  return 0;
+}
