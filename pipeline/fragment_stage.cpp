@@ -75,26 +75,28 @@ void FragmentStage::bindVaryings(const VertexOutputLayout& layout, const fronten
 void FragmentStage::loadQuad(uint32_t slot, const SetupTriangle& t, const Quad& q, const QuadBarycentrics& b,
                              const float* records, uint32_t stride) {
   const uint32_t laneBase = slot * kQuadLanes;
-  float values[4 * kQuadLanes];
   for (const Varying& v : varyings_) {
-    float* dst = batch_.floats(v.memoryOffset);
+    float* dst = batch_.floats(v.memoryOffset) + laneBase;
     int32_t offset = (!t.frontFacing && twoSided_ && v.back >= 0) ? v.back : v.front;
     if (offset < 0) {  // nothing feeds it: zeros (the linker reports real mismatches)
       for (uint32_t c = 0; c < v.words; ++c)
-        for (uint32_t l = 0; l < kQuadLanes; ++l) dst[c * kLanes + laneBase + l] = 0.0f;
+        for (uint32_t l = 0; l < kQuadLanes; ++l) dst[c * kLanes + l] = 0.0f;
       continue;
     }
-    std::array<const float*, 3> corners;
-    for (int i = 0; i < 3; ++i) corners[i] = records + size_t(t.vertex[i]) * stride + offset;
-    const float* provoking = records + size_t(t.provokingVertex) * stride + offset;
-    for (uint32_t first = 0; first < v.words; first += 4) {
-      uint32_t count = std::min(4u, v.words - first);
-      std::array<const float*, 3> c3 = {corners[0] + first, corners[1] + first, corners[2] + first};
-      interpolateVaryings(b, v.mode, c3, provoking + first, count, values);
-      for (uint32_t c = 0; c < count; ++c)
-        for (uint32_t l = 0; l < kQuadLanes; ++l)
-          dst[(first + c) * kLanes + laneBase + l] = values[c * kQuadLanes + l];
+    if (v.mode == InterpolationMode::Flat) {
+      const float* provoking = records + size_t(t.provokingVertex) * stride + offset;
+      for (uint32_t c = 0; c < v.words; ++c)
+        for (uint32_t l = 0; l < kQuadLanes; ++l) dst[c * kLanes + l] = provoking[c];
+      continue;
     }
+    // a = w0 a0 + w1 a1 + w2 a2 with perspective-correct (smooth) or screen-linear weights.
+    const auto& w = v.mode == InterpolationMode::Smooth ? b.perspective : b.linear;
+    const float* a0 = records + size_t(t.vertex[0]) * stride + offset;
+    const float* a1 = records + size_t(t.vertex[1]) * stride + offset;
+    const float* a2 = records + size_t(t.vertex[2]) * stride + offset;
+    for (uint32_t c = 0; c < v.words; ++c)
+      for (uint32_t l = 0; l < kQuadLanes; ++l)
+        dst[c * kLanes + l] = w[0][l] * a0[c] + w[1][l] * a1[c] + w[2][l] * a2[c];
   }
   if (fragCoord_) {  // GL window coordinates: pixel centres, y up from the bottom row
     float* dst = batch_.floats(fragCoord_->memoryOffset);
@@ -129,8 +131,7 @@ interp::RunResult FragmentStage::run(uint32_t slots, const std::array<uint8_t, i
   return batch_.run(lanes);
 }
 
-glm::vec4 FragmentStage::color(uint32_t location, uint32_t lane) const {
-  const ColorSlot& slot = colorSlots_[location];
+glm::vec4 FragmentStage::convertColor(const ColorSlot& slot, uint32_t lane) const {
   const uint32_t* words = batch_.words(slot.variable->memoryOffset + slot.firstWord * uint32_t(kLanes));
   glm::vec4 out(0.0f, 0.0f, 0.0f, 1.0f);
   for (uint32_t c = 0; c < slot.words && c < 4; ++c) {

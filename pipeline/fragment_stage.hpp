@@ -39,7 +39,12 @@ class FragmentStage {
   bool hasColorOutput(uint32_t location) const {
     return location < colorSlots_.size() && colorSlots_[location].variable;
   }
-  glm::vec4 color(uint32_t location, uint32_t lane) const;
+  glm::vec4 color(uint32_t location, uint32_t lane) const {
+    const ColorSlot& slot = colorSlots_[location];
+    if (slot.words != 4 || slot.variable->scalar != interp::ScalarKind::Float) return convertColor(slot, lane);
+    const float* f = batch_.floats(slot.variable->memoryOffset + slot.firstWord * uint32_t(interp::kLanes)) + lane;
+    return glm::vec4(f[0], f[interp::kLanes], f[2 * interp::kLanes], f[3 * interp::kLanes]);
+  }
   bool writesDepth() const { return fragDepth_ != nullptr; }
   float depth(uint32_t lane) const;
   uint32_t colorLocations() const { return static_cast<uint32_t>(colorSlots_.size()); }
@@ -67,6 +72,7 @@ class FragmentStage {
     uint32_t firstWord = 0;
     uint32_t words = 0;
   };
+  glm::vec4 convertColor(const ColorSlot& slot, uint32_t lane) const;  // not a float vec4
   std::vector<ColorSlot> colorSlots_;  // by location
 };
 
