@@ -101,7 +101,9 @@ Measurement measurePipette(const Config& c, const Scene& s) {
   }
   pipeline::DrawCall call;
   call.program = &*p.program;
-  pipeline::AttributeStream pos{"", 0, 3}, nrm{"", 1, 3}, col{"", 2, 3};
+  pipeline::AttributeStream pos, nrm, col;
+  pos.location = 0, nrm.location = 1, col.location = 2;
+  pos.components = nrm.components = col.components = 3;
   for (const pipeline::MeshVertex& v : s.mesh.vertices) {
     pos.floats.insert(pos.floats.end(), {v.position.x, v.position.y, v.position.z});
     nrm.floats.insert(nrm.floats.end(), {v.normal.x, v.normal.y, v.normal.z});
@@ -109,7 +111,7 @@ Measurement measurePipette(const Config& c, const Scene& s) {
   }
   call.attributes = {pos, nrm, col};
   call.indices = s.mesh.indices;
-  call.state.viewport = {0, 0, int32_t(c.width), int32_t(c.height)};
+  call.state.viewport = {0, 0, float(c.width), float(c.height)};
   call.state.depth.testEnable = true;
   for (int stage = 0; stage < 2; ++stage) {
     const frontend::CompiledShader& shader = stage ? p.program->fragmentShader : p.program->vertexShader;

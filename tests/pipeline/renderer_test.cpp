@@ -39,12 +39,20 @@ out vec4 fragColor;
 void main() { fragColor = vec4(vColor, 1.0); }
 )";
 
+AttributeStream stream(const char* name, int32_t location, uint32_t components) {
+  AttributeStream a;
+  a.name = name;
+  a.location = location;
+  a.components = components;
+  return a;
+}
+
 DrawCall quadDraw(const ShaderProgram& p, float z, glm::vec3 color) {
   DrawCall call;
   call.program = &p;
-  AttributeStream pos{"aPosition", 0, 3};
+  AttributeStream pos = stream("aPosition", 0, 3);
   pos.floats = {-1, -1, z, 1, -1, z, -1, 1, z, 1, 1, z};
-  AttributeStream col{"aColor", 1, 3};
+  AttributeStream col = stream("aColor", 1, 3);
   for (int i = 0; i < 4; ++i) col.floats.insert(col.floats.end(), {color.r, color.g, color.b});
   call.attributes = {pos, col};
   call.vertexCount = 4;
@@ -146,14 +154,14 @@ void preparePhong(PhongScene& s, uint32_t size) {
   s.mesh = makeUvSphere(24, 48);
   DrawCall& call = s.call;
   call.program = &s.program;
-  AttributeStream pos{"aPosition", 0, 3}, nrm{"aNormal", 1, 3};
+  AttributeStream pos = stream("aPosition", 0, 3), nrm = stream("aNormal", 1, 3);
   for (const MeshVertex& v : s.mesh.vertices) {
     pos.floats.insert(pos.floats.end(), {v.position.x, v.position.y, v.position.z});
     nrm.floats.insert(nrm.floats.end(), {v.normal.x, v.normal.y, v.normal.z});
   }
   call.attributes = {pos, nrm};
   call.indices = s.mesh.indices;
-  call.state.viewport = {0, 0, int32_t(size), int32_t(size)};
+  call.state.viewport = {0, 0, float(size), float(size)};
   call.state.depth.testEnable = true;
   glm::mat4 modelView = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -3));
   glm::mat4 projection = glm::perspective(0.8f, 1.0f, 0.5f, 10.0f);
