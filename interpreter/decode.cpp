@@ -15,7 +15,9 @@ namespace pipette::interp {
 uint32_t Decoder::allocate(uint32_t words) {
   // Keep every register 16-word aligned (64 bytes) so lane loops start on a cache line.
   uint32_t offset = m_.registerWords;
-  m_.registerWords += std::max<uint32_t>(words, 1) * kLanes;
+  uint64_t next = uint64_t(m_.registerWords) + uint64_t(std::max<uint32_t>(words, 1)) * kLanes;
+  // Saturate far below 2^32: decodeModule() refuses such a module once decoding ends.
+  m_.registerWords = static_cast<uint32_t>(std::min<uint64_t>(next, 1ull << 31));
   return offset;
 }
 
@@ -289,6 +291,14 @@ DecodeResult ModuleDecoder::run(std::span<const uint32_t> words) {
       else m.entryFunction = it->second;
     }
     if (!d_.failed()) finishInterface();
+    // Every batch holds kLanes copies of every value and variable: bound the total so an
+    // absurd array fails here with a message instead of exhausting memory per thread.
+    constexpr uint64_t kMaxRegisterBytes = 256ull << 20;
+    if (!d_.failed() && uint64_t(m.registerWords) * 4 > kMaxRegisterBytes)
+      d_.refuse(RawInstruction{}, "the shader's variables need " +
+                                      std::to_string(uint64_t(m.registerWords) * 4 / kLanes >> 10) +
+                                      " KiB per invocation (very large arrays?); Pipette's limit is " +
+                                      std::to_string((kMaxRegisterBytes / kLanes) >> 10) + " KiB");
   }
   if (d_.failed()) {
     result.error = d_.error();

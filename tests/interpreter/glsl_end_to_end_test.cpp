@@ -325,6 +325,22 @@ void main() {
   EXPECT_EQ(runner.output("color", 1), (std::vector<float>{0.5f, 0.25f, 0.125f, 0.5f}));
 }
 
+TEST(EndToEndLimits, AbsurdArraysAreRefusedWhenTheModuleLoads) {
+  frontend::CompiledShader c = frontend::compileShader({"huge.frag", R"(#version 330 core
+uniform int uIndex;
+out vec4 fragColor;
+void main() {
+  float a[1000000], b[1000000], c[1000000], d[1000000], e[1000000];
+  a[uIndex] = 1.0; b[uIndex] = 2.0; c[uIndex] = 3.0; d[uIndex] = 4.0; e[uIndex] = 5.0;
+  fragColor = vec4(a[uIndex + 1] + b[uIndex + 1] + c[uIndex] + d[uIndex] + e[uIndex]);
+}
+)", ShaderStage::Fragment});
+  ASSERT_TRUE(c.ok) << frontend::formatDiagnostics(c.diagnostics);
+  interp::DecodeResult r = interp::decodeModule(c.spirv);
+  ASSERT_TRUE(r.error.has_value());
+  EXPECT_NE(r.error->message.find("KiB per invocation"), std::string::npos) << r.error->message;
+}
+
 TEST(EndToEndBudget, RunawayLoopNamesTheStudentsLine) {
   Program p = build(R"(#version 330 core
 uniform float uLimit;
