@@ -151,18 +151,20 @@ std::string glslType(const std::string& phrase) {
 }  // namespace
 
 std::string prettifyGlslangMessage(std::string_view message) {
-  // Quoted type phrases are the ones glslang prints with a leading blank: "' temp float'".
+  // Quotes come in pairs; a quoted text that reads like one of glslang's type phrases
+  // ("' temp highp 3-component vector of float'") is rewritten as a GLSL type.
+  static const std::regex kLayout(R"(layout\([^)]*\)\s*)");
   std::string out;
   size_t i = 0;
   while (i < message.size()) {
-    size_t open = message.find("' ", i);
-    while (open != std::string_view::npos && open > 0 && message[open - 1] != ' ' && message[open - 1] != '(')
-      open = message.find("' ", open + 1);  // a closing quote followed by a blank
-    if (open == std::string_view::npos) break;
-    size_t close = message.find('\'', open + 1);
+    size_t open = message.find('\'', i);
+    size_t close = open == std::string_view::npos ? open : message.find('\'', open + 1);
     if (close == std::string_view::npos) break;
-    out += message.substr(i, open - i);
-    out += "'" + glslType(std::string(message.substr(open + 1, close - open - 1))) + "'";
+    std::string quoted(message.substr(open + 1, close - open - 1));
+    bool typePhrase = quoted.starts_with(" ") || quoted.find(" vector of ") != std::string::npos ||
+                      quoted.find(" matrix of ") != std::string::npos || quoted.find("layout(") != std::string::npos;
+    if (typePhrase) quoted = glslType(std::regex_replace(quoted, kLayout, ""));
+    out += std::string(message.substr(i, open - i)) + "'" + quoted + "'";
     i = close + 1;
   }
   out += message.substr(i);

@@ -26,12 +26,16 @@ constexpr std::string_view kFogBody =
     "{ highp vec4 color; highp float density; highp float start; highp float end; highp float scale; }";
 
 // Shadow lookups return vec4(r, r, r, 1): GL_DEPTH_TEXTURE_MODE = GL_LUMINANCE, the GL default.
+// They (and every texture lookup when `texture` is a student's variable) become preamble
+// functions (legacy_texture_wrappers.hpp), since they take an optional bias a macro cannot.
 constexpr LegacyBuiltin kTable[] = {
     // Struct types used by the fixed-function uniforms.
     {"gl_LightSourceParameters", "pipette_LightSourceParameters", R::Struct, R::Struct, kLightSourceBody},
     {"gl_MaterialParameters", "pipette_MaterialParameters", R::Struct, R::Struct, kMaterialBody},
     {"gl_PointParameters", "pipette_PointParameters", R::Struct, R::Struct, kPointBody},
     {"gl_FogParameters", "pipette_FogParameters", R::Struct, R::Struct, kFogBody},
+    {"gl_DepthRangeParameters", "pipette_DepthRangeParameters", R::Struct, R::Struct,
+     "{ highp float near; highp float far; highp float diff; }"},
     {"gl_LightModelParameters", "pipette_LightModelParameters", R::Struct, R::Struct, "{ highp vec4 ambient; }"},
     {"gl_LightModelProducts", "pipette_LightModelProducts", R::Struct, R::Struct, "{ highp vec4 sceneColor; }"},
     {"gl_LightProducts", "pipette_LightProducts", R::Struct, R::Struct,
@@ -88,6 +92,8 @@ constexpr LegacyBuiltin kTable[] = {
     {"gl_ObjectPlaneT", "pipette_ObjectPlaneT", R::Uniform, R::Uniform, "vec4", 8},
     {"gl_ObjectPlaneR", "pipette_ObjectPlaneR", R::Uniform, R::Uniform, "vec4", 8},
     {"gl_ObjectPlaneQ", "pipette_ObjectPlaneQ", R::Uniform, R::Uniform, "vec4", 8},
+    // Not legacy, but glslang's Vulkan mode has no gl_DepthRange: the pipeline fills it.
+    {"gl_DepthRange", "pipette_DepthRange", R::Uniform, R::Uniform, "pipette_DepthRangeParameters", 0, -1, "gl_DepthRangeParameters"},
     {"gl_Fog", "pipette_Fog", R::Uniform, R::Uniform, "pipette_FogParameters", 0, -1, "gl_FogParameters"},
     // Varyings: vertex outputs, fragment inputs.
     {"gl_FrontColor", "pipette_FrontColor", R::Output, R::None, "vec4"},
@@ -122,14 +128,14 @@ constexpr LegacyBuiltin kTable[] = {
     {"texture1DProjLod", " textureProjLod", R::Function, R::Function, ""},
     {"texture2DProjLod", " textureProjLod", R::Function, R::Function, ""},
     {"texture3DProjLod", " textureProjLod", R::Function, R::Function, ""},
-    {"shadow1D", "(s, p) vec4(vec3(texture(s, p)), 1.0)", R::Function, R::Function, ""},
-    {"shadow2D", "(s, p) vec4(vec3(texture(s, p)), 1.0)", R::Function, R::Function, ""},
-    {"shadow1DProj", "(s, p) vec4(vec3(textureProj(s, p)), 1.0)", R::Function, R::Function, ""},
-    {"shadow2DProj", "(s, p) vec4(vec3(textureProj(s, p)), 1.0)", R::Function, R::Function, ""},
-    {"shadow1DLod", "(s, p, l) vec4(vec3(textureLod(s, p, l)), 1.0)", R::Function, R::Function, ""},
-    {"shadow2DLod", "(s, p, l) vec4(vec3(textureLod(s, p, l)), 1.0)", R::Function, R::Function, ""},
-    {"shadow1DProjLod", "(s, p, l) vec4(vec3(textureProjLod(s, p, l)), 1.0)", R::Function, R::Function, ""},
-    {"shadow2DProjLod", "(s, p, l) vec4(vec3(textureProjLod(s, p, l)), 1.0)", R::Function, R::Function, ""},
+    {"shadow1D", " pipette_shadow1D", R::Function, R::Function, ""},
+    {"shadow2D", " pipette_shadow2D", R::Function, R::Function, ""},
+    {"shadow1DProj", " pipette_shadow1DProj", R::Function, R::Function, ""},
+    {"shadow2DProj", " pipette_shadow2DProj", R::Function, R::Function, ""},
+    {"shadow1DLod", " pipette_shadow1DLod", R::Function, R::Function, ""},
+    {"shadow2DLod", " pipette_shadow2DLod", R::Function, R::Function, ""},
+    {"shadow1DProjLod", " pipette_shadow1DProjLod", R::Function, R::Function, ""},
+    {"shadow2DProjLod", " pipette_shadow2DProjLod", R::Function, R::Function, ""},
 };
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include "frontend/glsl_tokens.hpp"
 #include "frontend/legacy_builtins.hpp"
+#include "frontend/legacy_texture_wrappers.hpp"
 
 namespace pipette::frontend {
 
@@ -16,6 +17,9 @@ namespace {
 struct UsageScan {
   std::set<std::string, std::less<>> identifiers;
   std::set<std::string, std::less<>> redeclared;  // legacy names that follow their type name
+  // Words used as variable names somewhere: followed by punctuation other than '(' (as in
+  // `float lowp = 0.5;`), unlike a keyword, which is followed by a name (`lowp float x`).
+  std::set<std::string, std::less<>> usedAsNames;
 };
 
 UsageScan scanUsage(std::string_view text) {
@@ -24,6 +28,9 @@ UsageScan scanUsage(std::string_view text) {
   for (size_t i = 0; i < tokens.size(); ++i) {
     if (tokens[i].kind != GlslToken::Kind::Identifier) continue;
     scan.identifiers.emplace(tokens[i].text);
+    bool lastOnLine = i + 1 == tokens.size() || tokens[i + 1].line != tokens[i].line;
+    if (!lastOnLine && tokens[i + 1].kind == GlslToken::Kind::Punct && tokens[i + 1].text != "(")
+      scan.usedAsNames.emplace(tokens[i].text);
     const LegacyBuiltin* b = findLegacyBuiltin(tokens[i].text);
     if (b && i > 0 && tokens[i - 1].text == b->type && !b->type.empty())
       scan.redeclared.emplace(tokens[i].text);
@@ -66,6 +73,53 @@ std::string preambleEntry(const LegacyBuiltin& b, LegacyRole role, bool redeclar
   return entry;
 }
 
+// Words that are keywords at the version glslang is forced to but identifiers in the version
+// the student wrote (`float mat4x2;` is legal GLSL 1.10): renamed so they stay identifiers.
+struct LaterKeyword {
+  int desktopSince;  // first desktop version where it is a keyword (0: not a keyword at 330)
+  bool esToo;        // a keyword in GLSL ES 3.10 but not in GLSL ES 1.00
+  std::string_view word;
+};
+
+constexpr LaterKeyword kLaterKeywords[] = {
+    {120, false, "mat2x2"}, {120, false, "mat2x3"}, {120, false, "mat2x4"}, {120, false, "mat3x2"},
+    {120, false, "mat3x3"}, {120, false, "mat3x4"}, {120, false, "mat4x2"}, {120, false, "mat4x3"},
+    {120, false, "mat4x4"}, {120, true, "centroid"}, {120, false, "invariant"}, {130, true, "uint"},
+    {130, true, "uvec2"}, {130, true, "uvec3"}, {130, true, "uvec4"}, {130, true, "switch"}, {130, true, "case"},
+    {130, true, "flat"}, {130, true, "smooth"}, {130, false, "noperspective"}, {130, false, "lowp"},
+    {130, false, "mediump"}, {130, false, "highp"}, {130, false, "precision"}, {130, true, "sampler2DArray"},
+    {130, true, "samplerCubeShadow"}, {130, true, "sampler2DArrayShadow"}, {130, false, "sampler1DArray"},
+    {130, true, "isampler2D"}, {130, true, "isampler3D"}, {130, true, "isamplerCube"}, {130, true, "usampler2D"},
+    {130, true, "usampler3D"}, {130, true, "usamplerCube"}, {140, true, "layout"}, {140, false, "samplerBuffer"},
+    {140, false, "sampler2DRect"}, {150, true, "sampler2DMS"}, {0, true, "buffer"}, {0, true, "shared"},
+    {0, true, "coherent"}, {0, true, "restrict"}, {0, true, "readonly"}, {0, true, "writeonly"},
+    {0, true, "atomic_uint"}, {0, true, "image2D"}, {0, true, "sample"}, {0, false, "patch"},
+    {0, false, "subroutine"}, {0, false, "double"}, {0, false, "dvec2"}, {0, false, "dvec3"}, {0, false, "dvec4"}};
+
+bool becameKeyword(const LaterKeyword& k, const VersionDirective& version, int forcedVersion) {
+  if (version.es) return k.esToo && version.number == 100;
+  int written = version.present ? version.number : 110;
+  return k.desktopSince > written && k.desktopSince <= forcedVersion;
+}
+
+// `texture` was an ordinary identifier before GLSL 1.30 and in GLSL ES 1.00.
+bool textureIsIdentifier(const UsageScan& scan, const VersionDirective& version) {
+  bool old = version.es ? version.number == 100 : (!version.present || version.number < 130);
+  return old && scan.usedAsNames.count("texture") > 0;
+}
+
+// Type names of Vulkan GLSL (GL_KHR_vulkan_glsl) that glslang reserves in every dialect.
+constexpr std::string_view kVulkanTypeNames[] = {"sampler", "samplerShadow", "subpassInput"};
+
+void renameLaterKeywords(const UsageScan& scan, const VersionDirective& version, int forcedVersion,
+                         std::string& preamble) {
+  for (std::string_view word : kVulkanTypeNames)
+    if (scan.usedAsNames.count(word)) preamble += "#define " + std::string(word) + " pipette_" + std::string(word) + "\n";
+  for (const LaterKeyword& k : kLaterKeywords)
+    if (scan.usedAsNames.count(k.word) && becameKeyword(k, version, forcedVersion))
+      preamble += "#define " + std::string(k.word) + " pipette_" + std::string(k.word) + "\n";
+}
+
 void addKeywordMacros(const UsageScan& scan, ShaderStage stage, std::string& preamble) {
   if (scan.identifiers.count("attribute") && stage == ShaderStage::Vertex) preamble += "#define attribute in\n";
   if (scan.identifiers.count("varying"))
@@ -87,11 +141,19 @@ LoweringPlan planLowering(const VersionDirective& version, ShaderStage stage, st
   for (const LegacyBuiltin& b : legacyBuiltins())
     if (scan.identifiers.count(b.glName) && legacyRole(b, stage) != LegacyRole::None) addWithNeeds(b, used);
   addKeywordMacros(scan, stage, plan.preamble);
+  bool wrapTextures = plan.forceVersion && textureIsIdentifier(scan, version);
   for (const LegacyBuiltin& b : legacyBuiltins()) {
     if (!used.count(&b)) continue;
-    plan.preamble += preambleEntry(b, legacyRole(b, stage), scan.redeclared.count(b.glName) > 0);
+    bool wrap = wrapTextures || b.glName.starts_with("shadow");
+    std::string wrappers = wrap ? legacyTextureWrappers(b.glName) : "";
+    if (!wrappers.empty())
+      plan.preamble += wrappers + "#define " + std::string(b.glName) + " pipette_" + std::string(b.glName) + "\n";
+    else
+      plan.preamble += preambleEntry(b, legacyRole(b, stage), scan.redeclared.count(b.glName) > 0);
     if (scan.identifiers.count(b.glName)) plan.legacyNames.emplace_back(b.glName);
   }
+  renameLaterKeywords(scan, version, plan.forceVersion ? plan.version : 0, plan.preamble);
+  if (wrapTextures) plan.preamble += "#define texture pipette_texture\n";
   return plan;
 }
 

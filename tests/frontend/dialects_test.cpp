@@ -193,6 +193,7 @@ void main() {
   vec4 c = texture1D(t1, 0.5) + texture2D(t2, gl_TexCoord[0].xy) + texture3D(t3, vec3(0.5)) + textureCube(tc, vec3(1.0));
   c += texture1DProj(t1, vec2(0.5, 1.0)) + texture2DProj(t2, vec3(0.5, 0.5, 1.0)) + texture3DProj(t3, vec4(1.0));
   c += shadow1D(s1, vec3(0.5)) + shadow2D(s2, vec3(0.5)) + shadow2DProj(s2, vec4(0.5)) + shadow1DProj(s1, vec4(0.5));
+  c += shadow2D(s2, vec3(0.5), 1.0) + shadow1DProj(s1, vec4(0.5), 0.5) + texture2D(t2, vec2(0.5), 2.0);  // with bias
   gl_FragColor = c * gl_Color + gl_SecondaryColor * gl_FogFragCoord;
 }
 )");
@@ -291,6 +292,44 @@ TEST(Dialects, ExampleShadersCompileAndLink) {
   EXPECT_EQ(phong.reflection.findInput("aPosition")->location, 0);
   EXPECT_EQ(phong.reflection.findInput("aNormal")->location, 1);
   EXPECT_EQ(phong.reflection.findInput("aColor")->location, 2);
+}
+
+TEST(Dialects, OldShadersMayUseLaterKeywordsAsNames) {
+  // mat4x2 (1.20), lowp (1.30), layout (1.40) and texture (a 1.30 function) are plain
+  // identifiers in GLSL 1.10 and GLSL ES 1.00.
+  CompiledShader fs = compileFs(R"(#version 110
+uniform sampler2D texture;
+varying vec2 uv;
+void main() {
+  float mat4x2 = 1.0;
+  float lowp = 0.5;
+  float layout = 0.25;
+  gl_FragColor = texture2D(texture, uv) * mat4x2 * lowp * layout + texture2DProj(texture, vec3(uv, 1.0), 0.5);
+}
+)");
+  expectCompiles(fs);
+  ASSERT_EQ(fs.reflection.samplers.size(), 1u);
+  EXPECT_EQ(fs.reflection.samplers[0].name, "pipette_texture");
+  CompiledShader es = compileFs("precision mediump float;\nuniform sampler2D texture;\nuniform sampler2DShadow depth;\n"
+                                "varying vec2 uv;\nvoid main() { float flat = 1.0; gl_FragColor = texture2D(texture, uv) * flat; }\n");
+  expectCompiles(es);
+}
+
+TEST(Dialects, GlDepthRangeIsAUniform) {
+  CompiledShader fs = compileFs("#version 330 core\nout vec4 c;\nvoid main() { c = vec4(gl_DepthRange.near, gl_DepthRange.far,"
+                                " gl_DepthRange.diff, 1.0); }\n");
+  expectCompiles(fs);
+  const UniformVariable* farPlane = fs.reflection.findUniform("gl_DepthRange.far");
+  ASSERT_NE(farPlane, nullptr);
+  EXPECT_EQ(farPlane->name, "pipette_DepthRange.far");
+  EXPECT_EQ(farPlane->offset, 4u);
+}
+
+TEST(Dialects, MessagesSpellTypesTheGlslWay) {
+  CompiledShader fs = compileFs("#version 110\nvoid main() { gl_FragColor = 1.0; }\n");
+  ASSERT_FALSE(fs.ok);
+  EXPECT_NE(allDiagnostics(fs).find("cannot convert from 'float' to 'vec4'"), std::string::npos) << allDiagnostics(fs);
+  EXPECT_EQ(allDiagnostics(fs).find("component"), std::string::npos) << allDiagnostics(fs);
 }
 
 }  // namespace pipette::frontend::test
