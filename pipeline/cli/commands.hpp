@@ -9,5 +9,6 @@ namespace pipette::cli {
 using Args = std::vector<std::string>;
 
 int runCompile(const Args& args);  // compile_command.cpp
+int runRender(const Args& args);   // render_command.cpp
 
 }  // namespace pipette::cli

@@ -15,6 +15,7 @@ struct Command {
 
 const Command kCommands[] = {
     {"compile", pipette::cli::runCompile, "compile GLSL to SPIR-V; print diagnostics, disassembly, reflection"},
+    {"render", pipette::cli::runRender, "render shaders to a PNG: the demo, VERT FRAG, a fragment-only shader, a scene"},
 };
 
 void printUsage(FILE* out) {
