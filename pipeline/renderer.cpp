@@ -7,6 +7,7 @@
 #include <atomic>
 #include <thread>
 
+#include "pipeline/clip_vertex.hpp"
 #include "pipeline/clipper.hpp"
 #include "pipeline/fragment_stage.hpp"
 #include "pipeline/interpolation.hpp"
@@ -38,6 +39,12 @@ void bindResources(interp::Batch& batch, const std::vector<UniformBinding>& unif
   for (const UniformBinding& u : uniforms)
     batch.bindBuffer(u.set, u.binding, std::as_bytes(std::span<const uint8_t>(u.bytes)));
   for (const ImageBinding& i : images) batch.bindImage(i.set, i.binding, i.arrayIndex, i.image);
+}
+
+bool writesClipDistance(const frontend::CompiledShader& vs) {
+  for (const frontend::StageVariable& v : vs.reflection.outputs)
+    if (v.builtIn == "ClipDistance" && v.used) return true;
+  return false;
 }
 
 // Streams bound to vertex shader inputs: by name when the input exists, else by location.
@@ -233,11 +240,15 @@ DrawResult Renderer::draw(const DrawCall& call, Framebuffer& framebuffer) {
     return result;
   }
   result.stats.verticesShaded = shadeCount;
+  // Legacy user clip planes read gl_ClipVertex into clip distances (clip_vertex.hpp).
+  VertexOutputLayout layout = vertexStage.layout();
+  applyClipVertex(call.clipPlanes, call.state.raster.clipDistancesEnabled, writesClipDistance(program.vertexShader),
+                  shadeCount, layout, s.records);
   // Primitive assembly, clipping, set-up.
   s.primitives.clear();
   assemblePrimitives(call.state.topology, call.state.raster.provokingVertex, s.vertexIds, s.primitives);
   result.stats.primitivesAssembled = s.primitives.size();
-  SetupContext setup{call, vertexStage.layout(),
+  SetupContext setup{call, layout,
                      makeScissor(framebuffer.width(), framebuffer.height(), call.state.viewport)};
   setupPrimitives(setup, s);
   result.stats.trianglesRasterized = s.triangles.size();
@@ -245,12 +256,12 @@ DrawResult Renderer::draw(const DrawCall& call, Framebuffer& framebuffer) {
   Rasterizer rasterizer(framebuffer.width(), framebuffer.height());
   rasterizer.binTriangles(s.triangles);
   const interp::Module& fs = *program.fragment;
-  FragmentContext fc{call, rasterizer, s.triangles, s.records, vertexStage.layout().clip.stride(), framebuffer,
+  FragmentContext fc{call, rasterizer, s.triangles, s.records, layout.clip.stride(), framebuffer,
                      call.state.depth.testEnable && !fs.writesFragDepth && !fs.usesDiscard, overdraw_};
   const unsigned workers = std::min<unsigned>(threads_, std::max(1u, rasterizer.tileCount()));
   std::vector<TileWorker> tileWorkers(workers);
   for (TileWorker& w : tileWorkers) {
-    w.stage = std::make_unique<FragmentStage>(program.fragment, vertexStage.layout(), program.link, call.state.raster);
+    w.stage = std::make_unique<FragmentStage>(program.fragment, layout, program.link, call.state.raster);
     w.stage->batch().setInstructionBudget(budget_);
     bindResources(w.stage->batch(), call.fragmentUniforms, call.fragmentImages);
   }

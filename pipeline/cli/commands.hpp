@@ -10,5 +10,6 @@ using Args = std::vector<std::string>;
 
 int runCompile(const Args& args);  // compile_command.cpp
 int runRender(const Args& args);   // render_command.cpp
+int runShaderTest(const Args& args);  // shader_test_command.cpp
 
 }  // namespace pipette::cli

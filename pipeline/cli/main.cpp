@@ -16,6 +16,7 @@ struct Command {
 const Command kCommands[] = {
     {"compile", pipette::cli::runCompile, "compile GLSL to SPIR-V; print diagnostics, disassembly, reflection"},
     {"render", pipette::cli::runRender, "render shaders to a PNG: the demo, VERT FRAG, a fragment-only shader, a scene"},
+    {"shader-test", pipette::cli::runShaderTest, "run piglit .shader_test files; pass/fail/skip per file"},
 };
 
 void printUsage(FILE* out) {

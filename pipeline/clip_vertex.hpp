@@ -1,0 +1,22 @@
+// Legacy user clip planes (glClipPlane + GL_CLIP_PLANEi) for vertex shaders that write
+// gl_ClipVertex: the clip distance of plane i is dot(plane_i, gl_ClipVertex), both in eye
+// coordinates. The renderer calls this between the vertex stage and the clipper.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+#include "pipeline/state.hpp"
+#include "pipeline/vertex_stage.hpp"
+
+namespace pipette::pipeline {
+
+// When the records hold gl_ClipVertex (the output "pipette_ClipVertex") and the shader does
+// not write gl_ClipDistance, rewrites them with kMaxClipDistances clip distances after the
+// position (shifting every varying offset in `layout`). Returns whether it did.
+bool applyClipVertex(const std::array<glm::vec4, kMaxClipDistances>& planes, uint8_t enabledPlanes,
+                     bool writesClipDistance, uint32_t vertexCount, VertexOutputLayout& layout, std::vector<float>& records);
+
+}  // namespace pipette::pipeline

@@ -1,0 +1,102 @@
+// Values are parsed as shader_runner parses them: floats with strtod, ints and uints with
+// strtol/strtoul in base 0 (so 0x... is hex), as many as the type has components.
+#include "pipeline/shader_test/program_uniforms.hpp"
+
+#include <cerrno>
+#include <cstdlib>
+
+namespace pipette::shader_test {
+
+namespace {
+
+enum class ValueKind { Float, Int, Uint };
+
+struct UniformType {
+  ValueKind kind = ValueKind::Float;
+  int count = 1;
+};
+
+// "float" "vec3" "int" "ivec2" "uint" "uvec4" "bool" "bvec2" "double" "dvec3" "mat4" "mat2x3" "dmat3".
+std::optional<UniformType> parseType(const std::string& t) {
+  auto digit = [&](size_t i) { return i < t.size() && t[i] >= '2' && t[i] <= '4' ? t[i] - '0' : 0; };
+  if (t == "float" || t == "double") return UniformType{ValueKind::Float, 1};
+  if (t == "int" || t == "bool") return UniformType{ValueKind::Int, 1};
+  if (t == "uint") return UniformType{ValueKind::Uint, 1};
+  if (t.size() == 4 && t.starts_with("vec") && digit(3)) return UniformType{ValueKind::Float, digit(3)};
+  if (t.size() == 5 && t.starts_with("dvec") && digit(4)) return UniformType{ValueKind::Float, digit(4)};
+  if (t.size() == 5 && (t.starts_with("ivec") || t.starts_with("bvec")) && digit(4)) return UniformType{ValueKind::Int, digit(4)};
+  if (t.size() == 5 && t.starts_with("uvec") && digit(4)) return UniformType{ValueKind::Uint, digit(4)};
+  size_t m = t.starts_with("dmat") ? 4 : t.starts_with("mat") ? 3 : 0;
+  if (m && digit(m)) {
+    int columns = digit(m);
+    if (t.size() == m + 1) return UniformType{ValueKind::Float, columns * columns};
+    if (t.size() == m + 3 && t[m + 1] == 'x' && digit(m + 2)) return UniformType{ValueKind::Float, columns * digit(m + 2)};
+  }
+  return std::nullopt;
+}
+
+bool parseNumbers(const std::vector<std::string>& words, const UniformType& type, std::vector<float>& f,
+                  std::vector<int32_t>& i) {
+  if (words.size() < size_t(type.count)) return false;
+  for (int k = 0; k < type.count; ++k) {
+    const char* s = words[size_t(k)].c_str();
+    char* end = nullptr;
+    if (type.kind == ValueKind::Float) f.push_back(std::strtof(s, &end));
+    else if (type.kind == ValueKind::Int) i.push_back(static_cast<int32_t>(std::strtoll(s, &end, 0)));
+    else i.push_back(static_cast<int32_t>(static_cast<uint32_t>(std::strtoull(s, &end, 0))));
+    if (end == s) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+ProgramUniforms::ProgramUniforms(const pipeline::ShaderProgram& program)
+    : program_(program),
+      data_{frontend::UniformData(program.vertexShader.reflection), frontend::UniformData(program.fragmentShader.reflection)} {}
+
+bool ProgramUniforms::isSampler(const std::string& name) const {
+  std::string base = name.substr(0, name.find('['));
+  for (const frontend::Reflection* r : {&program_.vertexShader.reflection, &program_.fragmentShader.reflection})
+    for (const frontend::SamplerBinding& s : r->samplers)
+      if (s.name == base || s.displayName == base) return true;
+  return false;
+}
+
+std::optional<std::string> ProgramUniforms::set(const TestCommand& c) {
+  std::optional<UniformType> type = parseType(c.typeName);
+  if (!type) return "unknown uniform type '" + c.typeName + "'";
+  std::vector<float> floats;
+  std::vector<int32_t> ints;
+  if (!parseNumbers(c.valueWords, *type, floats, ints))
+    return "uniform " + c.typeName + " takes " + std::to_string(type->count) + " value(s)";
+  if (type->kind == ValueKind::Int && type->count == 1 && isSampler(c.name)) {
+    samplerUnits_[c.name] = ints[0];
+    return std::nullopt;
+  }
+  bool found = false;
+  for (frontend::UniformData& d : data_) {
+    if (!d.has(c.name)) continue;
+    found = true;
+    // A type that does not match the declaration is GL_INVALID_OPERATION: glUniform does
+    // nothing and shader_runner goes on, so the value stays as it was.
+    if (type->kind == ValueKind::Float) d.set(c.name, std::span<const float>(floats));
+    else if (type->kind == ValueKind::Int) d.set(c.name, std::span<const int32_t>(ints));
+    else d.set(c.name, std::span<const uint32_t>(reinterpret_cast<const uint32_t*>(ints.data()), ints.size()));
+  }
+  if (!found) return "cannot get location of uniform \"" + c.name + "\"";
+  return std::nullopt;
+}
+
+std::vector<pipeline::UniformBinding> ProgramUniforms::bindings(int stage) const {
+  const frontend::UniformData& d = data_[size_t(stage)];
+  if (d.bytes().empty()) return {};
+  return {pipeline::UniformBinding{uint32_t(d.set()), uint32_t(d.binding()), d.bytes()}};
+}
+
+int ProgramUniforms::samplerUnit(const std::string& name) const {
+  auto it = samplerUnits_.find(name);
+  return it == samplerUnits_.end() ? 0 : it->second;
+}
+
+}  // namespace pipette::shader_test

@@ -1,0 +1,39 @@
+// The default uniform blocks of both stages of a linked program, set by `uniform TYPE NAME
+// VALUES` as glUniform would (one element; `name[i]` for array elements; bools from ints or
+// floats), and sampler uniforms as texture units (`uniform int tex 1`).
+#pragma once
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "frontend/uniform_data.hpp"
+#include "pipeline/program.hpp"
+#include "pipeline/renderer.hpp"
+#include "pipeline/shader_test/test_command.hpp"
+
+namespace pipette::shader_test {
+
+class ProgramUniforms {
+ public:
+  explicit ProgramUniforms(const pipeline::ShaderProgram& program);
+
+  // nullopt when set; else the failure message ("cannot get location of uniform ...").
+  std::optional<std::string> set(const TestCommand& command);
+
+  // 0 = vertex, 1 = fragment.
+  frontend::UniformData& block(int stage) { return data_[size_t(stage)]; }
+  std::vector<pipeline::UniformBinding> bindings(int stage) const;
+  // The texture unit a sampler (or sampler array element "s[2]") was set to; 0 by default.
+  int samplerUnit(const std::string& name) const;
+
+ private:
+  bool isSampler(const std::string& name) const;
+
+  const pipeline::ShaderProgram& program_;
+  std::array<frontend::UniformData, 2> data_;
+  std::map<std::string, int> samplerUnits_;
+};
+
+}  // namespace pipette::shader_test

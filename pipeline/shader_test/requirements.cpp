@@ -1,0 +1,116 @@
+// Requirement checks. The limits are GL 4.5's (compatibility profile) or, where Pipette has
+// no fixed bound (uniform storage is plain bytes), the generous values llvmpipe reports.
+#include "pipeline/shader_test/requirements.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace pipette::shader_test {
+
+namespace {
+
+constexpr int kGlslVersion = 460;  // highest desktop GLSL the frontend compiles
+constexpr int kGlVersion = 45;     // GL version whose limits Pipette reports
+
+struct Limit {
+  const char* name;
+  double value;
+};
+
+constexpr Limit kLimits[] = {
+    {"GL_MAX_VARYING_COMPONENTS", 60},  // glslang's gl_MaxVaryingComponents agrees
+    {"GL_MAX_VARYING_FLOATS", 64},
+    {"GL_MAX_VARYING_VECTORS", 15},
+    {"GL_MAX_VERTEX_UNIFORM_COMPONENTS", 16384},
+    {"GL_MAX_FRAGMENT_UNIFORM_COMPONENTS", 16384},
+    {"GL_MAX_VERTEX_UNIFORM_VECTORS", 4096},
+    {"GL_MAX_FRAGMENT_UNIFORM_VECTORS", 4096},
+    {"GL_MAX_VERTEX_ATTRIBS", 16},
+    {"GL_MAX_VERTEX_OUTPUT_COMPONENTS", 64},
+    {"GL_MAX_FRAGMENT_INPUT_COMPONENTS", 128},
+    {"GL_MAX_CLIP_PLANES", 8},
+    {"GL_MAX_CLIP_DISTANCES", 8},
+    {"GL_MAX_TEXTURE_IMAGE_UNITS", 16},
+    {"GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS", 16},
+    {"GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS", 32},
+    {"GL_MAX_TEXTURE_COORDS", 8},
+    {"GL_MAX_DRAW_BUFFERS", 8},
+    {"GL_MAX_UNIFORM_BLOCK_SIZE", 16384},
+    {"GL_MAX_VERTEX_UNIFORM_BLOCKS", 14},
+    {"GL_MAX_FRAGMENT_UNIFORM_BLOCKS", 14},
+};
+
+bool compareValues(double have, const std::string& op, double want) {
+  if (op == ">=") return have >= want;
+  if (op == ">") return have > want;
+  if (op == "<=") return have <= want;
+  if (op == "<") return have < want;
+  if (op == "==") return have == want;
+  if (op == "!=") return have != want;
+  return false;
+}
+
+std::string at(const Requirement& r) { return "line " + std::to_string(r.line) + ": "; }
+
+std::string versionText(double v, int scale) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, scale == 100 ? "%.2f" : "%.1f", v);
+  return buffer;
+}
+
+std::optional<std::string> checkOne(const Requirement& r) {
+  using K = Requirement::Kind;
+  switch (r.kind) {
+    case K::GlslEsVersion:
+      return at(r) + "requires GLSL ES " + versionText(r.value, 100) + "; Pipette runs desktop GLSL shader tests only";
+    case K::GlEsVersion:
+      return at(r) + "requires OpenGL ES " + versionText(r.value, 10) + "; Pipette emulates desktop GL";
+    case K::GlslVersion: {
+      int want = static_cast<int>(std::lround(r.value * 100));
+      if (compareValues(kGlslVersion, r.comparison, want)) return std::nullopt;
+      return at(r) + "requires GLSL " + r.comparison + " " + versionText(r.value, 100) + "; Pipette has GLSL 4.60";
+    }
+    case K::GlVersion: {
+      int want = static_cast<int>(std::lround(r.value * 10));
+      if (compareValues(kGlVersion, r.comparison, want)) return std::nullopt;
+      return at(r) + "requires GL " + r.comparison + " " + versionText(r.value, 10) + "; Pipette offers GL 4.5";
+    }
+    case K::Limit: {
+      std::optional<double> have = pipetteLimit(r.name);
+      if (!have) return at(r) + "requires " + r.name + ", a limit Pipette does not report";
+      if (compareValues(*have, r.comparison, r.value)) return std::nullopt;
+      char buffer[160];
+      std::snprintf(buffer, sizeof buffer, "requires %s %s %g; Pipette's is %g", r.name.c_str(),
+                    r.comparison.c_str(), r.value, *have);
+      return at(r) + buffer;
+    }
+    case K::Extension:
+      if (!r.name.empty() && r.name[0] == '!') return std::nullopt;  // "not supported": true
+      return at(r) + "requires " + r.name + ", which Pipette does not implement";
+    default:
+      return std::nullopt;  // SIZE, rlimit, and lines piglit itself ignores
+  }
+}
+
+}  // namespace
+
+std::optional<double> pipetteLimit(const std::string& name) {
+  for (const Limit& l : kLimits)
+    if (name == l.name) return l.value;
+  return std::nullopt;
+}
+
+std::optional<std::string> unmetRequirement(const ShaderTestFile& file) {
+  for (const Requirement& r : file.requirements)
+    if (auto reason = checkOne(r)) return reason;
+  return std::nullopt;
+}
+
+WindowSize windowSize(const ShaderTestFile& file) {
+  WindowSize size;
+  for (const Requirement& r : file.requirements)
+    if (r.kind == Requirement::Kind::Size && r.width > 0 && r.height > 0) size = {r.width, r.height};
+  return size;
+}
+
+}  // namespace pipette::shader_test

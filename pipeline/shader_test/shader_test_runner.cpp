@@ -1,0 +1,74 @@
+// runShaderTest*: the per-file flow and its guard rails — a parse error, an unmet
+// requirement, a build failure or an exception thrown anywhere below all become a result.
+#include "pipeline/shader_test/shader_test_runner.hpp"
+
+#include <chrono>
+#include <exception>
+#include <fstream>
+#include <sstream>
+
+#include "pipeline/shader_test/requirements.hpp"
+#include "pipeline/shader_test/test_run.hpp"
+
+namespace pipette::shader_test {
+
+const char* statusName(TestStatus status) {
+  switch (status) {
+    case TestStatus::Pass: return "pass";
+    case TestStatus::Fail: return "fail";
+    case TestStatus::Skip: return "skip";
+    case TestStatus::Error: return "error";
+  }
+  return "error";
+}
+
+namespace {
+
+void runParsed(const ShaderTestFile& file, const RunOptions& options, TestResult& result) {
+  if (std::optional<std::string> reason = unmetRequirement(file)) {
+    result.status = TestStatus::Skip;
+    result.message = *reason;
+    return;
+  }
+  TestRun run(file, options, result);
+  if (run.buildProgram()) run.runCommands();
+  run.finish();
+}
+
+}  // namespace
+
+TestResult runShaderTestText(const std::string& path, const std::string& text, const RunOptions& options) {
+  auto start = std::chrono::steady_clock::now();
+  TestResult result;
+  result.path = path;
+  try {
+    ParseResult parsed = parseShaderTest(path, text);
+    if (parsed.error) {
+      result.status = TestStatus::Error;
+      result.message = parsed.error->format();
+    } else {
+      runParsed(*parsed.file, options, result);
+    }
+  } catch (const std::exception& e) {
+    result.status = TestStatus::Error;
+    result.message = std::string("internal error: ") + e.what();
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+TestResult runShaderTestFile(const std::string& path, const RunOptions& options) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    TestResult r;
+    r.path = path;
+    r.status = TestStatus::Error;
+    r.message = path + ": cannot open the file";
+    return r;
+  }
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return runShaderTestText(path, buffer.str(), options);
+}
+
+}  // namespace pipette::shader_test

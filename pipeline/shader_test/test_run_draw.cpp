@@ -1,0 +1,176 @@
+// TestRun's draws: [vertex data] columns as attribute streams, the current values of
+// fixed-function attributes with no array (gl_Color from `color`), samplers bound to the
+// texture units `uniform int` chose, and the DrawCall itself.
+#include <algorithm>
+
+#include "pipeline/shader_test/test_run.hpp"
+
+namespace pipette::shader_test {
+
+namespace {
+
+using pipeline::AttributeStream;
+using pipeline::PrimitiveTopology;
+
+struct ModeName {
+  const char* name;
+  PrimitiveTopology topology;
+  bool loop;
+};
+
+// GL_QUAD_STRIP fills as a triangle strip and GL_POLYGON (convex) as a fan; GL_LINE_LOOP is
+// a line strip closed by an index list.
+constexpr ModeName kModes[] = {
+    {"GL_POINTS", PrimitiveTopology::Points, false},
+    {"GL_LINES", PrimitiveTopology::Lines, false},
+    {"GL_LINE_STRIP", PrimitiveTopology::LineStrip, false},
+    {"GL_LINE_LOOP", PrimitiveTopology::LineStrip, true},
+    {"GL_TRIANGLES", PrimitiveTopology::Triangles, false},
+    {"GL_TRIANGLE_STRIP", PrimitiveTopology::TriangleStrip, false},
+    {"GL_TRIANGLE_FAN", PrimitiveTopology::TriangleFan, false},
+    {"GL_QUADS", PrimitiveTopology::Quads, false},
+    {"GL_QUAD_STRIP", PrimitiveTopology::TriangleStrip, false},
+    {"GL_POLYGON", PrimitiveTopology::TriangleFan, false},
+};
+
+interp::ImageDim imageDimOf(frontend::SamplerDim d) {
+  switch (d) {
+    case frontend::SamplerDim::Dim1D: return interp::ImageDim::Dim1D;
+    case frontend::SamplerDim::Dim3D: return interp::ImageDim::Dim3D;
+    case frontend::SamplerDim::Cube: return interp::ImageDim::Cube;
+    case frontend::SamplerDim::Rect: return interp::ImageDim::Rect;
+    case frontend::SamplerDim::Buffer: return interp::ImageDim::Buffer;
+    default: return interp::ImageDim::Dim2D;
+  }
+}
+
+// One [vertex data] column as a stream named after the attribute (gl_ names lowered).
+AttributeStream columnStream(const VertexData& data, size_t column, uint32_t offset) {
+  const VertexColumn& col = data.columns[column];
+  AttributeStream s;
+  s.name = col.name.starts_with("gl_") ? "pipette_" + col.name.substr(3) : col.name;
+  s.components = uint32_t(std::clamp(col.components, 1, 4));
+  s.integer = col.type == "int" || col.type == "uint";
+  for (const std::vector<double>& row : data.rows)
+    for (uint32_t c = 0; c < s.components; ++c) {
+      double v = offset + c < row.size() ? row[offset + c] : 0.0;
+      if (!s.integer) s.floats.push_back(float(v));
+      else if (col.type == "uint") s.ints.push_back(int32_t(uint32_t(int64_t(v))));
+      else s.ints.push_back(int32_t(int64_t(v)));
+    }
+  return s;
+}
+
+}  // namespace
+
+TestRun::Outcome TestRun::drawArrays(const TestCommand& c) {
+  if (Outcome o = requireProgram()) return stopped_ = true, o;
+  const ModeName* mode = nullptr;
+  for (const ModeName& m : kModes)
+    if (c.mode == m.name) mode = &m;
+  if (!mode) return stopped_ = true, "unknown drawing mode \"" + c.mode + "\"";
+  if (!file_.vertexData) return stopped_ = true, std::string("draw arrays needs a [vertex data] section");
+  const VertexData& data = *file_.vertexData;
+  const int64_t first = int64_t(c.numbers[0]), count = int64_t(c.numbers[1]);
+  if (first < 0 || count <= 0 || size_t(first + count) > data.rows.size())
+    return stopped_ = true, "draw arrays " + std::to_string(first) + " " + std::to_string(count) + " is outside the " +
+                                std::to_string(data.rows.size()) + " rows of [vertex data]";
+  std::vector<AttributeStream> streams;
+  uint32_t offset = 0;
+  for (size_t i = 0; i < data.columns.size(); ++i) {
+    streams.push_back(columnStream(data, i, offset));
+    offset += uint32_t(std::max(1, data.columns[i].components));
+  }
+  std::vector<uint32_t> indices;
+  if (mode->loop) {
+    for (int64_t i = 0; i < count; ++i) indices.push_back(uint32_t(first + i));
+    indices.push_back(uint32_t(first));
+  }
+  return draw(mode->topology, std::move(streams), uint32_t(first), uint32_t(count), std::move(indices));
+}
+
+// Attributes with no array read their current value (glColor, glNormal, ...).
+void TestRun::addConstantAttributes(std::vector<AttributeStream>& streams, uint32_t vertexCount) const {
+  struct Current {
+    const char* name;
+    glm::vec4 value;
+    uint32_t components;
+  };
+  const Current currents[] = {
+      {"pipette_Color", legacy_.color, 4},
+      {"pipette_SecondaryColor", legacy_.secondaryColor, 4},
+      {"pipette_Normal", glm::vec4(legacy_.normal, 0.0f), 3},
+  };
+  for (const Current& cur : currents) {
+    if (!vertexInput(cur.name)) continue;
+    bool given = std::any_of(streams.begin(), streams.end(), [&](const AttributeStream& s) { return s.name == cur.name; });
+    if (given) continue;
+    AttributeStream s;
+    s.name = cur.name;
+    s.components = cur.components;
+    for (uint32_t v = 0; v < vertexCount; ++v)
+      for (uint32_t k = 0; k < cur.components; ++k) s.floats.push_back(cur.value[int(k)]);
+    streams.push_back(std::move(s));
+  }
+}
+
+std::vector<pipeline::ImageBinding> TestRun::imageBindings(int stage) const {
+  const frontend::Reflection& r = stage == 0 ? program_->vertexShader.reflection : program_->fragmentShader.reflection;
+  std::vector<pipeline::ImageBinding> out;
+  for (const frontend::SamplerBinding& s : r.samplers) {
+    const int elements = std::max(1, s.arraySize);
+    for (int i = 0; i < elements; ++i) {
+      std::string name = s.arraySize ? s.displayName + "[" + std::to_string(i) + "]" : s.displayName;
+      int unit = uniforms_->samplerUnit(name);
+      if (s.arraySize && i == 0 && unit == 0) unit = uniforms_->samplerUnit(s.displayName);
+      if (const pipeline::Texture* t = textures_.find(unit, imageDimOf(s.dimension), s.arrayed))
+        out.push_back({uint32_t(s.set), uint32_t(s.binding), uint32_t(i), t});
+    }
+  }
+  return out;
+}
+
+TestRun::Outcome TestRun::draw(PrimitiveTopology topology, std::vector<AttributeStream> streams, uint32_t first,
+                               uint32_t count, std::vector<uint32_t> indices) {
+  uint32_t vertices = first + count;
+  for (uint32_t i : indices) vertices = std::max(vertices, i + 1);
+  addConstantAttributes(streams, vertices);
+  pipeline::DrawCall call;
+  call.program = &*program_;
+  call.attributes = std::move(streams);
+  call.indices = std::move(indices);
+  call.firstVertex = call.indices.empty() ? first : 0;
+  call.vertexCount = call.indices.empty() ? count : uint32_t(call.indices.size());
+  call.state.topology = topology;
+  call.state.raster.cullMode = cull_;
+  call.state.raster.clipDistancesEnabled = legacy_.clipPlanesEnabled();
+  call.state.raster.twoSidedColor = legacy_.twoSidedColor;
+  call.state.raster.flatShade = legacy_.flatShade;
+  call.state.raster.programPointSize = programPointSize_;
+  call.state.viewport = {0.0f, 0.0f, float(framebuffer_->width()), float(framebuffer_->height())};
+  call.state.depth.testEnable = depthTest_;
+  call.clipPlanes = legacy_.eyeClipPlanes();
+  for (int stage = 0; stage < 2; ++stage) legacy_.writeUniforms(uniforms_->block(stage));
+  call.vertexUniforms = uniforms_->bindings(0);
+  call.fragmentUniforms = uniforms_->bindings(1);
+  call.vertexImages = imageBindings(0);
+  call.fragmentImages = imageBindings(1);
+  pipeline::DrawResult r = renderer_.draw(call, *framebuffer_);
+  if (r.ok) return std::nullopt;
+  result_.status = TestStatus::Error;
+  stopped_ = true;
+  return r.error;
+}
+
+void TestRun::finish() {
+  if (!program_ && !linkErrorExpected_ && result_.status == TestStatus::Pass) {
+    result_.status = TestStatus::Error;
+    result_.message = linkError_;
+  }
+  if (result_.message.empty() && !result_.failures.empty() && result_.status != TestStatus::Pass)
+    result_.message = result_.failures.front() +
+                      (result_.failures.size() > 1 ? " (and " + std::to_string(result_.failures.size() - 1) + " more)" : "");
+  if (options_.keepFramebuffer) result_.framebuffer = framebuffer_;
+}
+
+}  // namespace pipette::shader_test
