@@ -48,11 +48,15 @@ int main(int argc, char** argv) {
   if (uniforms.has("uShininess")) uniforms.set("uShininess", std::span<const float>(&shininess, 1));
   batch.bindBuffer(uint32_t(uniforms.set()), uint32_t(uniforms.binding()),
                    std::as_bytes(std::span<const uint8_t>(uniforms.bytes())));
-  // Inputs vary by lane (normals over a hemisphere, positions in front of the camera).
-  for (const interp::InterfaceVariable& v : decoded.module->inputs)
+  // Inputs vary by lane: positions in front of the camera (z < 0), everything else (normals,
+  // colours) in the positive octant, so most lanes face the light and take the specular path.
+  for (const interp::InterfaceVariable& v : decoded.module->inputs) {
+    bool position = v.name.find("Position") != std::string::npos;
     for (uint32_t c = 0; c < v.words; ++c)
       for (uint32_t l = 0; l < interp::kLanes; ++l)
-        batch.floats(v.memoryOffset)[c * interp::kLanes + l] = (c == 2 ? -2.0f : 0.0f) + 0.05f * float((l * 7 + c * 3) % 11);
+        batch.floats(v.memoryOffset)[c * interp::kLanes + l] =
+            (position && c == 2 ? -3.0f : 0.2f) + 0.05f * float((l * 7 + c * 3) % 11);
+  }
   const uint64_t batches = invocations / interp::kLanes;
   auto start = std::chrono::steady_clock::now();
   for (uint64_t b = 0; b < batches; ++b) {

@@ -25,3 +25,8 @@ add_library(pipette_interpreter STATIC ${INTERPRETER_SOURCES} ${CMAKE_CURRENT_BI
 # Handlers view the register file as float, int and uint words alike.
 target_compile_options(pipette_interpreter PRIVATE -fno-strict-aliasing)
 target_link_libraries(pipette_interpreter PUBLIC Threads::Threads)
+# With AVX2, transcendental functions run 8 lanes a call in glibc's libmvec.
+if(PIPETTE_AVX2)
+  target_compile_definitions(pipette_interpreter PRIVATE PIPETTE_USE_LIBMVEC)
+  target_link_libraries(pipette_interpreter PUBLIC mvec)
+endif()

@@ -26,6 +26,7 @@ Batch::Batch(std::shared_ptr<const Module> module)
   regs_.assign(module_->registerWords, 0);
   for (const Module::Init& init : module_->initialValues) broadcast(regs_, init);
   images_.assign(module_->imageSlots, nullptr);
+  waiting_.assign(module_->blocks.size(), 0);
 }
 
 Batch::~Batch() = default;
@@ -57,6 +58,7 @@ RunResult Batch::run(LaneMask lanes) {
   s.module = &m;
   s.regs = regs_.data();
   s.images = images_.data();
+  s.waiting = waiting_.data();
   s.imageCount = static_cast<uint32_t>(images_.size());
   s.alive = lanes;
   s.helpers = helpers_ & lanes;

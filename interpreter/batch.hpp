@@ -66,6 +66,7 @@ class Batch {
   std::shared_ptr<const Module> module_;
   std::vector<uint32_t> regs_;
   std::vector<const SampledImage*> images_;
+  std::vector<LaneMask> waiting_;  // the executor's per-block lane masks
   LaneMask helpers_ = 0;
   LaneMask discarded_ = 0;
   uint64_t budget_ = 1'000'000;

@@ -28,7 +28,8 @@ class ExecState {
   LaneMask helpers = 0;    // helper lanes: execute, but write nothing visible
   LaneMask demoted = 0;    // lanes demoted to helpers by OpDemoteToHelperInvocation
   bool divergent = false;  // active != running: results must be blended
-  alignas(64) uint32_t select[kLanes] = {};  // ~0u for active lanes, 0 otherwise
+  alignas(64) uint32_t select[kLanes] = {};  // when divergent: ~0u for active lanes, else 0
+  LaneMask* waiting = nullptr;  // per block of the module: lanes waiting there (executor.cpp)
 
   uint64_t executed = 0;   // instructions executed by this batch (lockstep: ~per invocation)
   uint64_t budget = 0;
@@ -50,7 +51,8 @@ class ExecState {
   void setActive(LaneMask mask) {
     active = mask;
     divergent = (mask != running);
-    for (uint32_t l = 0; l < kLanes; ++l) select[l] = laneIn(mask, l) ? ~0u : 0u;
+    if (divergent)
+      for (uint32_t l = 0; l < kLanes; ++l) select[l] = 0u - ((mask >> l) & 1u);
   }
 
   void fail(std::string message, uint32_t line) {

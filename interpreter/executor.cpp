@@ -14,42 +14,43 @@ namespace pipette::interp {
 
 namespace {
 
-constexpr uint32_t kExit = ~0u;
+// Lanes waiting at each block of the running function are s.waiting[firstBlock + b]: GLSL
+// has no recursion, so each function has at most one activation and its own slots.
+struct Activation {
+  const Function& f;
+  LaneMask* waiting;
+  uint32_t lowestTarget = ~0u;  // lowest block any edge of the current block went to
+};
 
 // Moves `lanes` along one edge (target, first phi copy, copy count) and makes its phi copies.
-void takeEdge(ExecState& s, const uint32_t* edge, LaneMask lanes, uint32_t* waitingAt) {
+void takeEdge(ExecState& s, Activation& a, const uint32_t* edge, LaneMask lanes) {
   if (!lanes) return;
   const Module& m = *s.module;
   for (uint32_t i = 0; i < edge[2]; ++i) {
     const PhiCopy& c = m.phiCopies[edge[1] + i];
-    copyMasked(s, c.dst, c.src, c.words, lanes);
+    // Lanes outside this call never read its registers again: copy them all when every lane
+    // still running takes this edge.
+    copyMasked(s, c.dst, c.src, c.words, lanes == s.running ? kAllLanes : lanes);
   }
-  for (uint32_t l = 0; l < kLanes; ++l)
-    if (laneIn(lanes, l)) waitingAt[l] = edge[0];
+  a.waiting[edge[0]] |= lanes;
+  a.lowestTarget = std::min(a.lowestTarget, edge[0]);
 }
 
-void leaveFunction(ExecState& s, LaneMask lanes, uint32_t* waitingAt) {
-  for (uint32_t l = 0; l < kLanes; ++l)
-    if (laneIn(lanes, l)) waitingAt[l] = kExit;
-  s.running &= ~lanes;
-}
-
-void runTerminator(ExecState& s, const Instruction& t, const Function& f, uint32_t* waitingAt) {
+void runTerminator(ExecState& s, Activation& a, const Instruction& t) {
   const Module& m = *s.module;
   const LaneMask lanes = s.active;
   const uint32_t* edges = m.extra.data() + t.extra;
   switch (t.opcode) {
     case spv::OpBranch:
-      takeEdge(s, edges, lanes, waitingAt);
+      takeEdge(s, a, edges, lanes);
       break;
     case spv::OpBranchConditional: {
       const uint32_t* cond = s.creg<uint32_t>(t.a);
       LaneMask taken = 0;
-      for (uint32_t l = 0; l < kLanes; ++l)
-        if (cond[l]) taken |= 1u << l;
+      for (uint32_t l = 0; l < kLanes; ++l) taken |= (cond[l] & 1u) << l;
       taken &= lanes;
-      takeEdge(s, edges, taken, waitingAt);
-      takeEdge(s, edges + 3, lanes & ~taken, waitingAt);
+      takeEdge(s, a, edges, taken);
+      takeEdge(s, a, edges + 3, lanes & ~taken);
       break;
     }
     case spv::OpSwitch: {
@@ -61,23 +62,23 @@ void runTerminator(ExecState& s, const Instruction& t, const Function& f, uint32
         for (uint32_t l = 0; l < kLanes; ++l)
           if (selector[l] == e[0]) hit |= 1u << l;
         hit &= remaining;
-        takeEdge(s, e + 1, hit, waitingAt);
+        takeEdge(s, a, e + 1, hit);
         remaining &= ~hit;
       }
-      takeEdge(s, edges, remaining, waitingAt);  // default
+      takeEdge(s, a, edges, remaining);  // default
       break;
     }
     case spv::OpReturnValue:
-      copyMasked(s, f.returnReg, t.a, t.n, lanes);
-      leaveFunction(s, lanes, waitingAt);
+      copyMasked(s, a.f.returnReg, t.a, t.n, lanes);
+      s.running &= ~lanes;
       break;
     case spv::OpKill:
     case spv::OpTerminateInvocation:
       s.alive &= ~lanes;
-      leaveFunction(s, lanes, waitingAt);
+      s.running &= ~lanes;
       break;
     default:  // OpReturn, OpUnreachable
-      leaveFunction(s, lanes, waitingAt);
+      s.running &= ~lanes;
       break;
   }
 }
@@ -100,36 +101,44 @@ void executeFunction(ExecState& s, uint32_t functionIndex, LaneMask lanes) {
   const Module& m = *s.module;
   const Function& f = m.functions[functionIndex];
   const LaneMask callerRunning = s.running, callerActive = s.active;
-  uint32_t waitingAt[kLanes];
-  for (uint32_t l = 0; l < kLanes; ++l) waitingAt[l] = laneIn(lanes, l) ? 0 : kExit;
+  Activation a{f, s.waiting + f.firstBlock};
+  std::fill(a.waiting, a.waiting + f.blockCount, LaneMask(0));
+  a.waiting[0] = lanes;
   s.running = lanes;
   ++s.callDepth;
+  uint32_t next = 0;
   while (s.running && !s.failed) {
-    uint32_t next = kExit;
-    for (uint32_t l = 0; l < kLanes; ++l)
-      if (laneIn(s.running, l)) next = std::min(next, waitingAt[l]);
-    LaneMask mask = 0;
-    for (uint32_t l = 0; l < kLanes; ++l)
-      if (waitingAt[l] == next) mask |= 1u << l;
-    mask &= s.running;
-    if (next >= f.blockCount || !mask) {
-      s.fail("internal error: a branch left the function's blocks", 0);
+    // Lanes killed inside a callee still sit in their block's mask: they no longer run.
+    LaneMask mask = a.waiting[next] & s.running;
+    a.waiting[next] = 0;
+    if (mask) {
+      const Block& block = m.blocks[f.firstBlock + next];
+      const Instruction* first = m.instructions.data() + block.firstInstruction;
+      const Instruction* terminator = first + block.instructionCount - 1;
+      s.executed += block.instructionCount;
+      if (s.executed > s.budget) {
+        s.fail("the shader ran past its budget of " + std::to_string(s.budget) +
+                   " instructions per invocation (an endless loop?)",
+               terminator->sourceLine);
+        break;
+      }
+      s.setActive(mask);
+      runBody(s, first, terminator);
+      if (s.failed) break;
+      a.lowestTarget = ~0u;
+      runTerminator(s, a, *terminator);
+    }
+    // The next block is the lowest one any lane waits at: a target of this block, or a block
+    // after this one (every block before it was empty when it ran).
+    uint32_t limit = std::min<uint32_t>(a.lowestTarget, f.blockCount);
+    uint32_t b = next + 1;
+    while (b < limit && !(a.waiting[b] & s.running)) ++b;
+    next = b < limit ? b : a.lowestTarget;
+    a.lowestTarget = ~0u;
+    if (next >= f.blockCount) {
+      if (s.running) s.fail("internal error: a branch left the function's blocks", 0);
       break;
     }
-    const Block& block = m.blocks[f.firstBlock + next];
-    const Instruction* first = m.instructions.data() + block.firstInstruction;
-    const Instruction* terminator = first + block.instructionCount - 1;
-    s.executed += block.instructionCount;
-    if (s.executed > s.budget) {
-      s.fail("the shader ran past its budget of " + std::to_string(s.budget) +
-                 " instructions per invocation (an endless loop?)",
-             terminator->sourceLine);
-      break;
-    }
-    s.setActive(mask);
-    runBody(s, first, terminator);
-    if (s.failed) break;
-    runTerminator(s, *terminator, f, waitingAt);
   }
   --s.callDepth;
   s.running = callerRunning & s.alive;

@@ -10,6 +10,7 @@
 #include <cstring>
 
 #include "interpreter/lane_ops.hpp"
+#include "interpreter/vector_math.hpp"
 
 namespace pipette::interp {
 
@@ -30,26 +31,8 @@ PIPETTE_F1(Ceil, std::ceil(x))
 PIPETTE_F1(Fract, x - std::floor(x))
 PIPETTE_F1(Radians, x * 0.017453292519943295f)
 PIPETTE_F1(Degrees, x * 57.29577951308232f)
-PIPETTE_F1(Sin, std::sin(x))
-PIPETTE_F1(Cos, std::cos(x))
-PIPETTE_F1(Tan, std::tan(x))
-PIPETTE_F1(Asin, std::asin(x))
-PIPETTE_F1(Acos, std::acos(x))
-PIPETTE_F1(Atan, std::atan(x))
-PIPETTE_F1(Sinh, std::sinh(x))
-PIPETTE_F1(Cosh, std::cosh(x))
-PIPETTE_F1(Tanh, std::tanh(x))
-PIPETTE_F1(Asinh, std::asinh(x))
-PIPETTE_F1(Acosh, std::acosh(x))
-PIPETTE_F1(Atanh, std::atanh(x))
-PIPETTE_F1(Exp, std::exp(x))
-PIPETTE_F1(Log, std::log(x))
-PIPETTE_F1(Exp2, std::exp2(x))
-PIPETTE_F1(Log2, std::log2(x))
 PIPETTE_F1(Sqrt, std::sqrt(x))
 PIPETTE_F1(InverseSqrt, 1.0f / std::sqrt(x))
-PIPETTE_F2(Atan2, std::atan2(x, y))
-PIPETTE_F2(Pow, std::pow(x, y))
 PIPETTE_F2(FMin, y < x ? y : x)
 PIPETTE_F2(FMax, x < y ? y : x)
 PIPETTE_F2(NMin, std::fmin(x, y))
@@ -91,6 +74,31 @@ struct FindSMsb {
     return u ? 31 - std::countl_zero(u) : -1;
   }
 };
+
+// Transcendentals run over the whole value at once (vector_math.hpp), then land in the
+// result through writeLanes like every other handler.
+template <void (*kFunction)(const float*, float*, size_t)>
+void opVectorUnary(ExecState& s, const Instruction& in) {
+  alignas(64) float out[4 * kLanes];
+  const float* a = s.creg<float>(in.a);
+  for (uint32_t c = 0; c < in.n; c += 4) {
+    const uint32_t count = std::min<uint32_t>(4, in.n - c);
+    kFunction(a + c * kLanes, out, count * kLanes);
+    writeLanes<float>(s, in.result + c * uint32_t(kLanes), count, [&](uint32_t k, uint32_t l) { return out[k * kLanes + l]; });
+  }
+}
+
+template <void (*kFunction)(const float*, const float*, float*, size_t)>
+void opVectorBinary(ExecState& s, const Instruction& in) {
+  alignas(64) float out[4 * kLanes];
+  const float* a = s.creg<float>(in.a);
+  const float* b = s.creg<float>(in.b);
+  for (uint32_t c = 0; c < in.n; c += 4) {
+    const uint32_t count = std::min<uint32_t>(4, in.n - c);
+    kFunction(a + c * kLanes, b + c * kLanes, out, count * kLanes);
+    writeLanes<float>(s, in.result + c * uint32_t(kLanes), count, [&](uint32_t k, uint32_t l) { return out[k * kLanes + l]; });
+  }
+}
 
 // --- Per-lane vector functions. `in.c` is the operand vector size. --------------------
 
@@ -256,22 +264,22 @@ Handler elementwise450(uint32_t op, int* operands) {
     case GLSLstd450Fract: return unaryHandler<float, float, Fract>;
     case GLSLstd450Radians: return unaryHandler<float, float, Radians>;
     case GLSLstd450Degrees: return unaryHandler<float, float, Degrees>;
-    case GLSLstd450Sin: return unaryHandler<float, float, Sin>;
-    case GLSLstd450Cos: return unaryHandler<float, float, Cos>;
-    case GLSLstd450Tan: return unaryHandler<float, float, Tan>;
-    case GLSLstd450Asin: return unaryHandler<float, float, Asin>;
-    case GLSLstd450Acos: return unaryHandler<float, float, Acos>;
-    case GLSLstd450Atan: return unaryHandler<float, float, Atan>;
-    case GLSLstd450Sinh: return unaryHandler<float, float, Sinh>;
-    case GLSLstd450Cosh: return unaryHandler<float, float, Cosh>;
-    case GLSLstd450Tanh: return unaryHandler<float, float, Tanh>;
-    case GLSLstd450Asinh: return unaryHandler<float, float, Asinh>;
-    case GLSLstd450Acosh: return unaryHandler<float, float, Acosh>;
-    case GLSLstd450Atanh: return unaryHandler<float, float, Atanh>;
-    case GLSLstd450Exp: return unaryHandler<float, float, Exp>;
-    case GLSLstd450Log: return unaryHandler<float, float, Log>;
-    case GLSLstd450Exp2: return unaryHandler<float, float, Exp2>;
-    case GLSLstd450Log2: return unaryHandler<float, float, Log2>;
+    case GLSLstd450Sin: return opVectorUnary<vmath::sin>;
+    case GLSLstd450Cos: return opVectorUnary<vmath::cos>;
+    case GLSLstd450Tan: return opVectorUnary<vmath::tan>;
+    case GLSLstd450Asin: return opVectorUnary<vmath::asin>;
+    case GLSLstd450Acos: return opVectorUnary<vmath::acos>;
+    case GLSLstd450Atan: return opVectorUnary<vmath::atan>;
+    case GLSLstd450Sinh: return opVectorUnary<vmath::sinh>;
+    case GLSLstd450Cosh: return opVectorUnary<vmath::cosh>;
+    case GLSLstd450Tanh: return opVectorUnary<vmath::tanh>;
+    case GLSLstd450Asinh: return opVectorUnary<vmath::asinh>;
+    case GLSLstd450Acosh: return opVectorUnary<vmath::acosh>;
+    case GLSLstd450Atanh: return opVectorUnary<vmath::atanh>;
+    case GLSLstd450Exp: return opVectorUnary<vmath::exp>;
+    case GLSLstd450Log: return opVectorUnary<vmath::log>;
+    case GLSLstd450Exp2: return opVectorUnary<vmath::exp2>;
+    case GLSLstd450Log2: return opVectorUnary<vmath::log2>;
     case GLSLstd450Sqrt: return unaryHandler<float, float, Sqrt>;
     case GLSLstd450InverseSqrt: return unaryHandler<float, float, InverseSqrt>;
     case GLSLstd450FindILsb: return unaryHandler<uint32_t, int32_t, FindILsb>;
@@ -281,8 +289,8 @@ Handler elementwise450(uint32_t op, int* operands) {
   }
   *operands = 2;
   switch (op) {
-    case GLSLstd450Atan2: return binaryHandler<float, float, Atan2>;
-    case GLSLstd450Pow: return binaryHandler<float, float, Pow>;
+    case GLSLstd450Atan2: return opVectorBinary<vmath::atan2>;
+    case GLSLstd450Pow: return opVectorBinary<vmath::pow>;
     case GLSLstd450FMin: return binaryHandler<float, float, FMin>;
     case GLSLstd450FMax: return binaryHandler<float, float, FMax>;
     case GLSLstd450NMin: return binaryHandler<float, float, NMin>;
