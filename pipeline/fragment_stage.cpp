@@ -61,7 +61,12 @@ void FragmentStage::bindVaryings(const VertexOutputLayout& layout, const fronten
       Varying var;
       var.memoryOffset = v.memoryOffset + s.firstWord * uint32_t(kLanes);
       var.words = s.words;
-      var.mode = (raster.flatShade && followsShadeModel(v.name)) ? InterpolationMode::Flat : modeOf(v.interpolation);
+      // An interpolation qualifier on a redeclared gl_Color takes precedence over the shade
+      // model (GL 3.0 compatibility, 2.19.1); `smooth` is not visible in SPIR-V, so only
+      // flat and noperspective are honoured here.
+      const bool qualified = v.interpolation != interp::Interpolation::Smooth;
+      var.mode = (raster.flatShade && followsShadeModel(v.name) && !qualified) ? InterpolationMode::Flat
+                                                                                : modeOf(v.interpolation);
       if (found) {
         int32_t delta = s.location - found->fragmentLocation;
         var.front = recordOffset(found->vertexLocation, delta);
@@ -89,14 +94,17 @@ void FragmentStage::loadQuad(uint32_t slot, const SetupTriangle& t, const Quad& 
         for (uint32_t l = 0; l < kQuadLanes; ++l) dst[c * kLanes + l] = provoking[c];
       continue;
     }
-    // a = w0 a0 + w1 a1 + w2 a2 with perspective-correct (smooth) or screen-linear weights.
+    // a = w0 a0 + w1 a1 + w2 a2 with perspective-correct (smooth) or screen-linear weights,
+    // evaluated as a0 + w1 (a1 - a0) + w2 (a2 - a0) (w0 = 1 - w1 - w2) so that a varying equal
+    // at all three vertices is exactly that value, as in llvmpipe (piglit compares with ==).
     const auto& w = v.mode == InterpolationMode::Smooth ? b.perspective : b.linear;
     const float* a0 = records + size_t(t.vertex[0]) * stride + offset;
     const float* a1 = records + size_t(t.vertex[1]) * stride + offset;
     const float* a2 = records + size_t(t.vertex[2]) * stride + offset;
-    for (uint32_t c = 0; c < v.words; ++c)
-      for (uint32_t l = 0; l < kQuadLanes; ++l)
-        dst[c * kLanes + l] = w[0][l] * a0[c] + w[1][l] * a1[c] + w[2][l] * a2[c];
+    for (uint32_t c = 0; c < v.words; ++c) {
+      const float base = a0[c], d1 = a1[c] - base, d2 = a2[c] - base;
+      for (uint32_t l = 0; l < kQuadLanes; ++l) dst[c * kLanes + l] = base + w[1][l] * d1 + w[2][l] * d2;
+    }
   }
   if (fragCoord_) {  // GL window coordinates: pixel centres, y up from the bottom row
     float* dst = batch_.floats(fragCoord_->memoryOffset);

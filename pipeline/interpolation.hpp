@@ -60,10 +60,12 @@ inline void interpolateVaryings(const QuadBarycentrics& b, InterpolationMode mod
       for (uint32_t lane = 0; lane < kQuadLanes; ++lane) out[c * kQuadLanes + lane] = provoking[c];
     return;
   }
+  // a0 + p1 (a1 - a0) + p2 (a2 - a0), as FragmentStage evaluates it: equal vertex values stay exact.
   const auto& w = mode == InterpolationMode::Smooth ? b.perspective : b.linear;
-  for (uint32_t c = 0; c < count; ++c)
-    for (uint32_t lane = 0; lane < kQuadLanes; ++lane)
-      out[c * kQuadLanes + lane] = w[0][lane] * v[0][c] + w[1][lane] * v[1][c] + w[2][lane] * v[2][c];
+  for (uint32_t c = 0; c < count; ++c) {
+    const float a0 = v[0][c], d1 = v[1][c] - a0, d2 = v[2][c] - a0;
+    for (uint32_t lane = 0; lane < kQuadLanes; ++lane) out[c * kQuadLanes + lane] = a0 + w[1][lane] * d1 + w[2][lane] * d2;
+  }
 }
 
 // gl_PointCoord at a pixel centre: (0, 0) at the point's upper-left corner (GL's default

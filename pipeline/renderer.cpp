@@ -11,6 +11,7 @@
 #include "pipeline/clipper.hpp"
 #include "pipeline/fragment_stage.hpp"
 #include "pipeline/interpolation.hpp"
+#include "pipeline/noperspective_clip.hpp"
 #include "pipeline/output_merger.hpp"
 #include "pipeline/primitive_assembly.hpp"
 #include "pipeline/rasterizer.hpp"
@@ -250,7 +251,10 @@ DrawResult Renderer::draw(const DrawCall& call, Framebuffer& framebuffer) {
   result.stats.primitivesAssembled = s.primitives.size();
   SetupContext setup{call, layout,
                      makeScissor(framebuffer.width(), framebuffer.height(), call.state.viewport)};
+  NoPerspectiveClipping noPerspective(layout, program.vertexShader.reflection);
+  noPerspective.premultiply(s.records, shadeCount);
   setupPrimitives(setup, s);
+  noPerspective.restore(s.records, shadeCount);
   result.stats.trianglesRasterized = s.triangles.size();
   // Rasterization and the fragment stage, tile by tile.
   Rasterizer rasterizer(framebuffer.width(), framebuffer.height());
