@@ -1,4 +1,4 @@
-// gl_ClipVertex -> gl_ClipDistance: the record is widened by kMaxClipDistances floats after the
+// gl_ClipVertex (or gl_Position) -> gl_ClipDistance: the record is widened by kMaxClipDistances floats after the
 // position, and each enabled plane's distance dot(plane, clipVertex) is stored there (disabled
 // planes get 0, and the clipper ignores them).
 #include "pipeline/clip_vertex.hpp"
@@ -22,11 +22,12 @@ const VaryingSlot* findClipVertex(const VertexOutputLayout& layout) {
 bool applyClipVertex(const std::array<glm::vec4, kMaxClipDistances>& planes, uint8_t enabledPlanes,
                      bool writesClipDistance, uint32_t vertexCount, VertexOutputLayout& layout, std::vector<float>& records) {
   if (!enabledPlanes || writesClipDistance) return false;
+  // GLSL 1.30, 7.1: with no static write to gl_ClipVertex or gl_ClipDistance, gl_Position is
+  // compared against the user clip planes.
   const VaryingSlot* clipVertex = findClipVertex(layout);
-  if (!clipVertex) return false;
   const uint32_t oldStride = layout.clip.stride();
   const uint32_t oldVaryings = layout.clip.varyingOffset();
-  const uint32_t clipVertexOffset = clipVertex->offset;
+  const uint32_t clipVertexOffset = clipVertex ? clipVertex->offset : 0;
   // The unwritten gl_ClipDistance slots (declared by gl_PerVertex) are replaced.
   const int32_t shift = int32_t(kMaxClipDistances) - int32_t(layout.clip.clipDistanceCount);
   VertexOutputLayout widened = layout;

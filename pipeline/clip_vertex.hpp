@@ -13,9 +13,9 @@
 
 namespace pipette::pipeline {
 
-// When the records hold gl_ClipVertex (the output "pipette_ClipVertex") and the shader does
-// not write gl_ClipDistance, rewrites them with kMaxClipDistances clip distances after the
-// position (shifting every varying offset in `layout`). Returns whether it did.
+// When planes are enabled and the shader does not write gl_ClipDistance, rewrites the records
+// with kMaxClipDistances clip distances after the position (shifting every varying offset in
+// `layout`), measured from gl_ClipVertex ("pipette_ClipVertex") or else gl_Position.
 bool applyClipVertex(const std::array<glm::vec4, kMaxClipDistances>& planes, uint8_t enabledPlanes,
                      bool writesClipDistance, uint32_t vertexCount, VertexOutputLayout& layout, std::vector<float>& records);
 

@@ -16,6 +16,7 @@
 #include "pipeline/primitive_assembly.hpp"
 #include "pipeline/rasterizer.hpp"
 #include "pipeline/triangle_setup.hpp"
+#include "pipeline/vertex_color_clamp.hpp"
 #include "pipeline/vertex_stage.hpp"
 
 namespace pipette::pipeline {
@@ -245,6 +246,7 @@ DrawResult Renderer::draw(const DrawCall& call, Framebuffer& framebuffer) {
   VertexOutputLayout layout = vertexStage.layout();
   applyClipVertex(call.clipPlanes, call.state.raster.clipDistancesEnabled, writesClipDistance(program.vertexShader),
                   shadeCount, layout, s.records);
+  clampVertexColors(layout, shadeCount, s.records);  // GL_CLAMP_VERTEX_COLOR (vertex_color_clamp.hpp)
   // Primitive assembly, clipping, set-up.
   s.primitives.clear();
   assemblePrimitives(call.state.topology, call.state.raster.provokingVertex, s.vertexIds, s.primitives);

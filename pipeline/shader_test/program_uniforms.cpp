@@ -37,8 +37,14 @@ std::optional<UniformType> parseType(const std::string& t) {
 
 bool parseNumbers(const std::vector<std::string>& words, const UniformType& type, std::vector<float>& f,
                   std::vector<int32_t>& i) {
-  if (words.size() < size_t(type.count)) return false;
+  // Like shader_runner's parse_floats: missing trailing values are not an error (here 0).
+  if (words.empty()) return false;
   for (int k = 0; k < type.count; ++k) {
+    if (size_t(k) >= words.size()) {
+      if (type.kind == ValueKind::Float) f.push_back(0.0f);
+      else i.push_back(0);
+      continue;
+    }
     const char* s = words[size_t(k)].c_str();
     char* end = nullptr;
     if (type.kind == ValueKind::Float) f.push_back(std::strtof(s, &end));

@@ -69,10 +69,11 @@ TestRun::Outcome TestRun::drawArrays(const TestCommand& c) {
   for (const ModeName& m : kModes)
     if (c.mode == m.name) mode = &m;
   if (!mode) return stopped_ = true, "unknown drawing mode \"" + c.mode + "\"";
-  if (!file_.vertexData) return stopped_ = true, std::string("draw arrays needs a [vertex data] section");
-  const VertexData& data = *file_.vertexData;
+  // Without [vertex data] no array is enabled: the shader works from gl_VertexID.
+  static const VertexData kNoData;
+  const VertexData& data = file_.vertexData ? *file_.vertexData : kNoData;
   const int64_t first = int64_t(c.numbers[0]), count = int64_t(c.numbers[1]);
-  if (first < 0 || count <= 0 || size_t(first + count) > data.rows.size())
+  if (first < 0 || count <= 0 || (file_.vertexData && size_t(first + count) > data.rows.size()))
     return stopped_ = true, "draw arrays " + std::to_string(first) + " " + std::to_string(count) + " is outside the " +
                                 std::to_string(data.rows.size()) + " rows of [vertex data]";
   std::vector<AttributeStream> streams;
