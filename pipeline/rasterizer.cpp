@@ -37,9 +37,22 @@ void Rasterizer::rasterizeTriangle(const SetupTriangle& t, uint32_t index, int32
     stepY[e] = int64_t(t.edges[e].b) * kSubPixelScale;
     row[e] = t.edges[e].at(int64_t(qx0) * kSubPixelScale + half, int64_t(qy0) * kSubPixelScale + half);
   }
+  const int32_t lastQuad = (x1 - qx0) / 2;
   for (int32_t qy = qy0; qy <= y1; qy += 2) {
-    int64_t e0 = row[0], e1 = row[1], e2 = row[2];
-    for (int32_t qx = qx0; qx <= x1; qx += 2) {
+    // Each edge is linear along the row, so the quads that can hold coverage form one
+    // interval [first, last]: an edge's best value over a quad's four lanes at quad k is
+    // row + 2k*stepX + max(stepX, 0) + max(stepY, 0); it must be >= 0 for all three edges.
+    int64_t first = 0, last = lastQuad;
+    for (int e = 0; e < 3 && first <= last; ++e) {
+      const int64_t best = row[e] + std::max<int64_t>(stepX[e], 0) + std::max<int64_t>(stepY[e], 0);
+      const int64_t step = 2 * stepX[e];
+      if (best >= 0 && step >= 0) continue;
+      if (step > 0) first = std::max(first, (-best + step - 1) / step);
+      else if (step < 0) last = std::min(last, best < 0 ? int64_t(-1) : best / -step);
+      else last = -1;
+    }
+    int64_t e0 = row[0] + first * 2 * stepX[0], e1 = row[1] + first * 2 * stepX[1], e2 = row[2] + first * 2 * stepX[2];
+    for (int32_t qx = qx0 + int32_t(2 * first); qx <= qx0 + int32_t(2 * last); qx += 2) {
       uint8_t coverage = 0;
       for (uint32_t lane = 0; lane < 4; ++lane) {
         int64_t ox = lane & 1u, oy = lane >> 1;
