@@ -2,6 +2,7 @@
 // shaders that would explode when inlined run unoptimized (with a note), never hang.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 
@@ -103,6 +104,40 @@ TEST(SpirvPasses, ValidatorReportsInternalErrorNotCrash) {
   ASSERT_TRUE(d.has_value());
   EXPECT_EQ(d->severity, Severity::Error);
   EXPECT_NE(d->message.find("internal error"), std::string::npos);
+}
+
+namespace {
+
+// The line operands of every OpLine (opcode 8: file, line, column).
+std::vector<uint32_t> opLines(const std::vector<uint32_t>& words) {
+  std::vector<uint32_t> lines;
+  for (size_t i = 5; i < words.size();) {
+    uint32_t op = words[i] & 0xffff, count = words[i] >> 16;
+    if (count == 0) break;
+    if (op == 8 && count >= 4) lines.push_back(words[i + 2]);
+    i += count;
+  }
+  return lines;
+}
+
+}  // namespace
+
+TEST(SpirvPasses, OpLinesAreTheStudentsLinesDespiteThePreamble) {
+  CompiledShader vs = compileVs("#version 110\nvarying vec4 c;\nvoid main() {\n  c = gl_Color;\n"
+                                "  gl_Position = gl_ModelViewProjectionMatrix * gl_Vertex;\n}\n", "legacy.vert");
+  ASSERT_TRUE(vs.ok) << allDiagnostics(vs);
+  std::vector<uint32_t> lines = opLines(vs.spirv);
+  EXPECT_NE(std::find(lines.begin(), lines.end(), 4u), lines.end());
+  EXPECT_NE(std::find(lines.begin(), lines.end(), 5u), lines.end());
+  for (uint32_t line : lines) EXPECT_LE(line, 6u);
+  EXPECT_EQ(vs.reflection.sourceFile, "legacy.vert");
+  std::string text = disassembleSpirv(vs.spirv);
+  EXPECT_NE(text.find("OpString \"legacy.vert\""), std::string::npos);
+  CompileOptions noDebug;
+  noDebug.debugInfo = false;
+  CompiledShader bare = compile(vs.sourceText, ShaderStage::Vertex, "legacy.vert", noDebug);
+  ASSERT_TRUE(bare.ok) << allDiagnostics(bare);
+  EXPECT_TRUE(opLines(bare.spirv).empty());
 }
 
 }  // namespace pipette::frontend::test
