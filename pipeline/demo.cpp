@@ -47,7 +47,7 @@ Scene makeDemoScene(uint32_t width, uint32_t height) {
     o.vertex = embedded(std::string(models[i][0]) + ".vert");
     o.fragment = embedded(std::string(models[i][0]) + ".frag");
     o.color = glm::vec3(0.85f, 0.38f, 0.18f);
-    o.shininess = 48.0f;
+    o.shininess = 80.0f;
     o.transform.rotateDegrees = {15.0f, 0.0f, 0.0f};  // tip the pole toward the camera a little
     uint32_t panelWidth = i == 2 ? width - 2 * panel : panel;
     o.viewport = Viewport{float(i * panel), 0.0f, float(panelWidth), float(height)};

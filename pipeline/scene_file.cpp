@@ -24,8 +24,8 @@ class Reader {
  public:
   Reader(std::string path) : path_(std::move(path)), dir_(std::filesystem::path(path_).parent_path()) {}
 
-  [[noreturn]] void fail(const toml::node& at, const std::string& message) const {
-    const toml::source_region& r = at.source();
+  [[noreturn]] void fail(const toml::node& at, const std::string& message) const { fail(at.source(), message); }
+  [[noreturn]] void fail(const toml::source_region& r, const std::string& message) const {
     throw SceneError(path_, int(r.begin.line), int(r.begin.column), message);
   }
 
@@ -37,7 +37,7 @@ class Reader {
       if (ok) continue;
       std::string list;
       for (std::string_view k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-      fail(node, "unknown key '" + std::string(key.str()) + "' in " + where + " (it takes: " + list + ")");
+      fail(key.source(), "unknown key '" + std::string(key.str()) + "' in " + where + " (it takes: " + list + ")");
     }
   }
 
@@ -119,13 +119,15 @@ void flattenUniform(const Reader& r, const toml::node& n, UniformSetting& s, con
   }
 }
 
-std::vector<UniformSetting> readUniforms(const Reader& r, const toml::node& n, const std::string& where) {
-  const toml::table* t = n.as_table();
-  if (!t) r.fail(n, where + " must be a table of name = value");
-  std::vector<UniformSetting> out;
-  for (auto&& [key, value] : *t) {
+// Dotted keys (light.color = ...) arrive as nested tables: their names are joined back.
+void readUniformTable(const Reader& r, const toml::table& t, const std::string& prefix, std::vector<UniformSetting>& out) {
+  for (auto&& [key, value] : t) {
+    if (const toml::table* inner = value.as_table()) {
+      readUniformTable(r, *inner, prefix + std::string(key.str()) + ".", out);
+      continue;
+    }
     UniformSetting s;
-    s.name = std::string(key.str());
+    s.name = prefix + std::string(key.str());
     s.file = r.path();
     s.line = int(value.source().begin.line);
     s.column = int(value.source().begin.column);
@@ -133,6 +135,13 @@ std::vector<UniformSetting> readUniforms(const Reader& r, const toml::node& n, c
     if (s.values.empty()) r.fail(value, "uniform '" + s.name + "' has no values");
     out.push_back(std::move(s));
   }
+}
+
+std::vector<UniformSetting> readUniforms(const Reader& r, const toml::node& n, const std::string& where) {
+  const toml::table* t = n.as_table();
+  if (!t) r.fail(n, where + " must be a table of name = value");
+  std::vector<UniformSetting> out;
+  readUniformTable(r, *t, "", out);
   return out;
 }
 

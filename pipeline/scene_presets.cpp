@@ -23,7 +23,7 @@ Scene makeShaderPairScene(const std::string& vertexPath, const std::string& frag
   Scene scene;
   scene.width = kDefaultWidth;
   scene.height = kDefaultHeight;
-  scene.camera.position = {0.0f, 1.2f, 3.3f};
+  scene.camera.position = {0.0f, 1.2f, 3.5f};
   SceneObject o;
   o.name = "object";
   o.mesh = mesh;

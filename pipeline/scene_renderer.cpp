@@ -114,7 +114,7 @@ Mesh makeSceneMesh(const MeshSpec& spec) {
   const std::string& s = spec.shape;
   uint32_t d = spec.detail;
   if (s == "sphere") return makeUvSphere(d ? d : 32, 2 * (d ? d : 32));
-  if (s == "cube") return makeCube(0.8f);
+  if (s == "cube") return makeCube(0.7f);
   if (s == "torus") return makeTorus(0.75f, 0.3f, d ? d : 48, d ? std::max(3u, d / 2) : 24);
   if (s == "plane") return makePlane(2.5f, d ? d : 8);
   if (s == "fullscreen") return makeFullscreenQuad();

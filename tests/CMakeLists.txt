@@ -10,7 +10,7 @@ function(pipette_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(dir interpreter frontend pipeline shader_test)
+foreach(dir interpreter frontend pipeline shader_test cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -57,7 +57,7 @@ struct RenderArgs {
 };
 
 bool usageError(const std::string& message) {
-  std::fprintf(stderr, "pipette render: %s\n%s", message.c_str(), kUsage);
+  std::fprintf(stderr, "pipette render: %s\n(`pipette render --help` lists the options)\n", message.c_str());
   return false;
 }
 
