@@ -3,6 +3,9 @@
 #include "interpreter/batch.hpp"
 
 #include <cstring>
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
 
 #include "interpreter/exec_state.hpp"
 #include "interpreter/executor.hpp"
@@ -18,6 +21,20 @@ void broadcast(std::vector<uint32_t>& regs, const Module::Init& init) {
     for (uint32_t l = 0; l < kLanes; ++l) d[c * kLanes + l] = value;
   }
 }
+
+// GPUs (and llvmpipe) flush denormal floats to zero, in results (FTZ) and operands (DAZ);
+// GLSL allows it and shaders that test for underflow expect it. Set for the run, restored
+// after, so host code around the interpreter keeps IEEE behaviour.
+class FlushDenormals {
+ public:
+#if defined(__SSE__)
+  FlushDenormals() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | 0x8040u); }
+  ~FlushDenormals() { _mm_setcsr(saved_); }
+
+ private:
+  unsigned saved_;
+#endif
+};
 
 }  // namespace
 
@@ -52,6 +69,7 @@ void Batch::bindImage(uint32_t set, uint32_t binding, uint32_t arrayIndex,
 }
 
 RunResult Batch::run(LaneMask lanes) {
+  FlushDenormals flush;
   const Module& m = *module_;
   for (const Module::Init& init : m.perRunInit) broadcast(regs_, init);
   ExecState& s = *state_;

@@ -129,5 +129,27 @@ TEST(Arithmetic, MatrixTimesMatrixOuterProductDot) {
   EXPECT_FLOAT_EQ(r.out[0][2], 1.0f * 32.0f * 5.0f);
 }
 
+TEST(Arithmetic, DenormalsFlushToZeroAsOnGpus) {
+  auto m = build("", R"(
+      %x = OpCompositeExtract %f32 %a 0
+      %y = OpCompositeExtract %f32 %a 1
+      %p = OpFMul %f32 %x %y
+      %z = OpFOrdEqual %bool %p %f0
+      %d = OpCompositeExtract %f32 %a 2
+      %dz = OpFOrdEqual %bool %d %f0
+      %zf = OpSelect %f32 %z %f1 %f0
+      %dzf = OpSelect %f32 %dz %f1 %f0
+      %v = OpCompositeConstruct %v4f %p %zf %dzf %f0
+      OpStore %out0 %v
+      OpReturn)");
+  ASSERT_TRUE(m);
+  // 1e-20 * 1e-20 underflows to a denormal in IEEE arithmetic; 1e-40 is a denormal input.
+  LaneRun r = runLanes(m, {{1e-20f, 1e-20f, 1e-40f, 0}}, {});
+  ASSERT_TRUE(r.result.ok);
+  EXPECT_EQ(r.out[0][0], 0.0f);
+  EXPECT_EQ(r.out[0][1], 1.0f);  // the product compares equal to zero
+  EXPECT_EQ(r.out[0][2], 1.0f);  // a denormal operand reads as zero
+}
+
 }  // namespace
 }  // namespace pipette::test
