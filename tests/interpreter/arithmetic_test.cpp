@@ -7,15 +7,8 @@
 namespace pipette::test {
 namespace {
 
-std::shared_ptr<const interp::Module> build(const std::string& decl, const std::string& body) {
-  std::string error;
-  auto m = assembleModule(fragmentModule(decl, body), &error);
-  EXPECT_TRUE(m) << error;
-  return m;
-}
-
 TEST(Arithmetic, FloatElementwisePerLane) {
-  auto m = build("", R"(
+  auto m = buildFragment("", R"(
       %s = OpFAdd %v4f %a %b
       %d = OpFSub %v4f %s %b
       %p = OpFMul %v4f %d %b
@@ -37,7 +30,7 @@ TEST(Arithmetic, FloatElementwisePerLane) {
 }
 
 TEST(Arithmetic, FModTakesDivisorSignFRemDividendSign) {
-  auto m = build("", R"(
+  auto m = buildFragment("", R"(
       %x = OpCompositeExtract %f32 %a 0
       %y = OpCompositeExtract %f32 %a 1
       %mod = OpFMod %f32 %x %y
@@ -55,7 +48,7 @@ TEST(Arithmetic, FModTakesDivisorSignFRemDividendSign) {
 }
 
 TEST(Arithmetic, IntegerDivisionByZeroDoesNotFault) {
-  auto m = build("%imin = OpConstant %i32 -2147483648\n%im1 = OpConstant %i32 -1\n", R"(
+  auto m = buildFragment("%imin = OpConstant %i32 -2147483648\n%im1 = OpConstant %i32 -1\n", R"(
       %ai = OpConvertFToS %v4i %a
       %bi = OpConvertFToS %v4i %b
       %q = OpSDiv %v4i %ai %bi
@@ -81,7 +74,7 @@ TEST(Arithmetic, IntegerDivisionByZeroDoesNotFault) {
 
 TEST(Arithmetic, MatrixTimesVectorIsColumnMajor) {
   // Columns are in0, in1, (0,0,1,0), (10,20,30,1): M*v = v.x*col0 + v.y*col1 + v.z*col2 + v.w*col3.
-  auto m = build(R"(
+  auto m = buildFragment(R"(
       %c2 = OpConstantComposite %v4f %f0 %f0 %f1 %f0
       %f10 = OpConstant %f32 10
       %f20 = OpConstant %f32 20
@@ -108,7 +101,7 @@ TEST(Arithmetic, MatrixTimesVectorIsColumnMajor) {
 }
 
 TEST(Arithmetic, MatrixTimesMatrixOuterProductDot) {
-  auto m = build("", R"(
+  auto m = buildFragment("", R"(
       %a3 = OpVectorShuffle %v3f %a %a 0 1 2
       %b3 = OpVectorShuffle %v3f %b %b 0 1 2
       %op = OpOuterProduct %m3 %a3 %b3
@@ -130,7 +123,7 @@ TEST(Arithmetic, MatrixTimesMatrixOuterProductDot) {
 }
 
 TEST(Arithmetic, DenormalsFlushToZeroAsOnGpus) {
-  auto m = build("", R"(
+  auto m = buildFragment("", R"(
       %x = OpCompositeExtract %f32 %a 0
       %y = OpCompositeExtract %f32 %a 1
       %p = OpFMul %f32 %x %y

@@ -8,13 +8,6 @@
 namespace pipette::test {
 namespace {
 
-std::shared_ptr<const interp::Module> build(const std::string& decl, const std::string& body) {
-  std::string error;
-  auto m = assembleModule(fragmentModule(decl, body), &error);
-  EXPECT_TRUE(m) << error;
-  return m;
-}
-
 std::vector<Vec4> lanesWithX(float (*f)(int)) {
   std::vector<Vec4> v;
   for (int l = 0; l < 16; ++l) v.push_back({f(l), 0, 0, 0});
@@ -22,7 +15,7 @@ std::vector<Vec4> lanesWithX(float (*f)(int)) {
 }
 
 TEST(ControlFlow, IfElseDivergesAndReconvergesWithPhi) {
-  auto m = build("%f5 = OpConstant %f32 5\n", R"(
+  auto m = buildFragment("%f5 = OpConstant %f32 5\n", R"(
       %x = OpCompositeExtract %f32 %a 0
       %c = OpFOrdLessThan %bool %x %f5
       OpSelectionMerge %merge None
@@ -46,7 +39,7 @@ TEST(ControlFlow, IfElseDivergesAndReconvergesWithPhi) {
 
 // for (i = 0; ; ++i) { if (i >= n) break; if (i == 2) continue; sum += i; }
 TEST(ControlFlow, LoopWithBreakAndContinueAtDifferentIterations) {
-  auto m2 = build("", std::string("%xf = OpCompositeExtract %f32 %a 0\n") + R"(
+  auto m2 = buildFragment("", std::string("%xf = OpCompositeExtract %f32 %a 0\n") + R"(
       %n = OpConvertFToS %i32 %xf
       OpBranch %header
  %header = OpLabel
@@ -92,7 +85,7 @@ TEST(ControlFlow, LoopWithBreakAndContinueAtDifferentIterations) {
 TEST(ControlFlow, SwitchWithFallthroughAndDefault) {
   // switch (n) { case 0: r = 10; break; case 1: r = 20; (fall through) case 2: r += 1; break;
   //              default: r = -1; }
-  auto m = build(R"(
+  auto m = buildFragment(R"(
       %f10 = OpConstant %f32 10
       %f20 = OpConstant %f32 20
       %fm1 = OpConstant %f32 -1)", R"(
@@ -123,7 +116,7 @@ TEST(ControlFlow, SwitchWithFallthroughAndDefault) {
 }
 
 TEST(ControlFlow, KillRemovesLanesAndTheRestFinish) {
-  auto m = build("", R"(
+  auto m = buildFragment("", R"(
       %x = OpCompositeExtract %f32 %a 0
       %c = OpFOrdGreaterThan %bool %x %f1
       OpSelectionMerge %merge None
@@ -146,7 +139,7 @@ TEST(ControlFlow, KillRemovesLanesAndTheRestFinish) {
 
 TEST(ControlFlow, PhisOnOneEdgeReadTheirInputsSimultaneously) {
   // Swap x and y three times per loop trip count: phis a' = b, b' = a on the back edge.
-  auto m = build("%i3c = OpConstant %i32 3\n", R"(
+  auto m = buildFragment("%i3c = OpConstant %i32 3\n", R"(
       %x = OpCompositeExtract %f32 %a 0
       %y = OpCompositeExtract %f32 %a 1
       OpBranch %header
@@ -174,7 +167,7 @@ TEST(ControlFlow, PhisOnOneEdgeReadTheirInputsSimultaneously) {
 }
 
 TEST(ControlFlow, RunawayLoopStopsWithBudgetError) {
-  auto m = build("", R"(
+  auto m = buildFragment("", R"(
       OpBranch %header
  %header = OpLabel
       OpLoopMerge %exit %cont None
@@ -194,7 +187,7 @@ TEST(ControlFlow, RunawayLoopStopsWithBudgetError) {
 
 TEST(ControlFlow, FunctionCallWithPointerParameterAndEarlyReturn) {
   // float f(inout float v) { if (v > 1) { v = v * 2; return 1; } v = -v; return 0; }
-  auto m = build(R"(
+  auto m = buildFragment(R"(
      %fnty = OpTypeFunction %f32 %pfnf
         %f = OpFunction %f32 None %fnty
         %v = OpFunctionParameter %pfnf
@@ -232,7 +225,7 @@ TEST(ControlFlow, FunctionCallWithPointerParameterAndEarlyReturn) {
 
 TEST(ControlFlow, DerivativesComeFromQuadLanes) {
   // Lane value v = 3*x + 5*y for a quad at (x, y) in {0,1}^2: dFdx = 3, dFdy = 5 everywhere.
-  auto m = build("", R"(
+  auto m = buildFragment("", R"(
       %x = OpCompositeExtract %f32 %a 0
       %dx = OpDPdx %f32 %x
       %dy = OpDPdy %f32 %x

@@ -9,15 +9,8 @@
 namespace pipette::test {
 namespace {
 
-std::shared_ptr<const interp::Module> build(const std::string& decl, const std::string& body) {
-  std::string error;
-  auto m = assembleModule(fragmentModule(decl, body), &error);
-  EXPECT_TRUE(m) << error;
-  return m;
-}
-
 TEST(Memory, DynamicArrayIndexIsPerLaneAndClamped) {
-  auto m = build(R"(
+  auto m = buildFragment(R"(
       %u4 = OpConstant %u32 4
       %arr = OpTypeArray %f32 %u4
       %parr = OpTypePointer Function %arr
@@ -54,7 +47,7 @@ TEST(Memory, DynamicArrayIndexIsPerLaneAndClamped) {
 }
 
 TEST(Memory, StoresUnderDivergenceOnlyTouchActiveLanes) {
-  auto m = build("", R"(
+  auto m = buildFragment("", R"(
       %var = OpVariable %pfn4f Function
       OpStore %var %b
       %x = OpCompositeExtract %f32 %a 0

@@ -1,6 +1,7 @@
 // Test support: SPIR-V assembly -> decoded module -> lane-by-lane run.
 #include "tests/interpreter/spirv_fixture.hpp"
 
+#include <gtest/gtest.h>
 #include <spirv-tools/libspirv.hpp>
 
 namespace pipette::test {
@@ -97,6 +98,13 @@ std::string fragmentModule(const std::string& declarations, const std::string& r
 )" + body + R"(
                OpFunctionEnd
 )";
+}
+
+std::shared_ptr<const interp::Module> buildFragment(const std::string& declarations, const std::string& body) {
+  std::string error;
+  auto m = assembleModule(fragmentModule(declarations, body), &error);
+  EXPECT_TRUE(m) << error;
+  return m;
 }
 
 LaneRun runLanes(const std::shared_ptr<const interp::Module>& module, const std::vector<Vec4>& a,

@@ -22,6 +22,9 @@ std::shared_ptr<const interp::Module> assembleModule(const std::string& text, st
 // to %out0 and end with OpReturn (or its own terminator and blocks).
 std::string fragmentModule(const std::string& declarations, const std::string& body);
 
+// fragmentModule() assembled and decoded; a failure is a test failure (and null).
+std::shared_ptr<const interp::Module> buildFragment(const std::string& declarations, const std::string& body);
+
 using Vec4 = std::array<float, 4>;
 
 struct LaneRun {
