@@ -227,6 +227,8 @@ bool SceneRenderer::prepare(std::vector<fe::Diagnostic>& diagnostics) {
     std::vector<fe::Diagnostic> warnings;
     if (options_.warnUnfed) p->vertexUniforms->reportUnfed(warnings, reported);
     if (options_.warnUnfed) p->fragmentUniforms->reportUnfed(warnings, reported);
+    p->vertexUniforms->reportSamplers(warnings, reported);
+    p->fragmentUniforms->reportSamplers(warnings, reported);
     mapDiagnosticsToStudent(p->fragment, warnings);
     diagnostics.insert(diagnostics.end(), warnings.begin(), warnings.end());
     p->call.vertexUniforms = p->vertexUniforms->bindings();

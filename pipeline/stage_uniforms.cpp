@@ -90,13 +90,13 @@ std::vector<UniformBinding> StageUniforms::bindings() const {
   return out;
 }
 
-fe::Diagnostic StageUniforms::declarationWarning(const fe::UniformVariable& u, std::string message) const {
+fe::Diagnostic StageUniforms::declarationWarning(const std::string& displayName, std::string message) const {
   fe::Diagnostic d;
   d.severity = fe::Severity::Warning;
   d.file = shader_->path;
   d.message = std::move(message);
   // The first line that declares it: "uniform" and the name (its part before any . or [).
-  std::string word = u.displayName.substr(0, u.displayName.find_first_of(".["));
+  std::string word = displayName.substr(0, displayName.find_first_of(".["));
   fe::SourceText text(shader_->sourceText);
   for (int line = 1; line <= text.lineCount() && d.line == 0; ++line) {
     std::string_view l = text.line(line);
@@ -120,8 +120,17 @@ void StageUniforms::reportUnfed(std::vector<fe::Diagnostic>& diagnostics, std::s
               : "uniform '" + n + "' (" + type + ") is not fed by pipette render and stays 0" +
                     (u.used ? "" : " (it is declared but not used)") + "; set it with --set " + n +
                     "=... or in a scene file (`pipette render --list-uniforms` lists what is fed)";
-      diagnostics.push_back(declarationWarning(u, message));
+      diagnostics.push_back(declarationWarning(n, message));
     }
+}
+
+void StageUniforms::reportSamplers(std::vector<fe::Diagnostic>& diagnostics, std::set<std::string>& reported) const {
+  for (const fe::SamplerBinding& s : shader_->reflection.samplers) {
+    if (!s.used || !reported.insert(s.displayName).second) continue;
+    diagnostics.push_back(declarationWarning(
+        s.displayName, "sampler '" + s.displayName + "' (" + s.typeName +
+                           ") has no texture: pipette render does not load textures yet, so every lookup reads 0"));
+  }
 }
 
 namespace {

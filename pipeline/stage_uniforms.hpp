@@ -32,6 +32,9 @@ class StageUniforms {
   // A warning for each declared uniform neither fed nor set, skipping names in `reported`
   // (a uniform declared in both stages is reported once) and adding the ones it reports.
   void reportUnfed(std::vector<frontend::Diagnostic>& diagnostics, std::set<std::string>& reported) const;
+  // A warning for each sampler the code uses: pipette render binds no textures yet, so
+  // every lookup reads 0.
+  void reportSamplers(std::vector<frontend::Diagnostic>& diagnostics, std::set<std::string>& reported) const;
 
  private:
   struct Block {
@@ -39,7 +42,7 @@ class StageUniforms {
     std::vector<frontend::UniformVariable> leaves;
   };
   const frontend::UniformVariable* findLeaf(const std::string& name, Block** block);
-  frontend::Diagnostic declarationWarning(const frontend::UniformVariable& u, std::string message) const;
+  frontend::Diagnostic declarationWarning(const std::string& displayName, std::string message) const;
 
   const frontend::CompiledShader* shader_;
   std::vector<Block> blocks_;

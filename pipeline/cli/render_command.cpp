@@ -3,6 +3,7 @@
 // writes the image and any teaching views asked for. Diagnostics go to stderr, the names of
 // the files written to stdout; exit 1 on any error, 2 on a bad command line.
 #include <charconv>
+#include <chrono>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -209,10 +210,15 @@ std::optional<pl::Scene> buildScene(const RenderArgs& a) {
   return scene;
 }
 
-bool writeImages(const RenderArgs& a, const std::string& output, const pl::SceneImages& images) {
+bool writeImages(const RenderArgs& a, const std::string& output, const pl::SceneImages& images, double seconds) {
   try {
     pl::writePng(output, images.image->colorTarget(0));
-    std::printf("wrote %s (%ux%u)\n", output.c_str(), images.image->width(), images.image->height());
+    std::printf("wrote %s (%ux%u; %llu triangles, %llu fragments shaded, %.2f s)\n", output.c_str(),
+                images.image->width(), images.image->height(), (unsigned long long)images.stats.trianglesRasterized,
+                (unsigned long long)images.stats.fragmentsShaded, seconds);
+    if (a.files.empty())
+      std::printf("  the same sphere shaded flat (one colour per triangle), Gouraud (lighting per vertex) and Phong\n"
+                  "  (lighting per pixel), with shaders/examples/{flat,gouraud,phong}.{vert,frag}\n");
     if (!a.depthPath.empty()) {
       pl::writeDepthPng(a.depthPath, images.image->depthBuffer(), 1.0f);
       std::printf("wrote %s (depth: near bright, far dark, background black)\n", a.depthPath.c_str());
@@ -254,9 +260,11 @@ int runRender(const Args& args) {
   if (!prepared) return 1;
   pl::SceneImages images;
   std::string error;
+  auto start = std::chrono::steady_clock::now();
   if (!renderer.render(images, error)) return std::fprintf(stderr, "%s\n", error.c_str()), 1;
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::string output = !a.output.empty() ? a.output : a.files.empty() ? "pipette-demo.png" : "pipette-render.png";
-  return writeImages(a, output, images) ? 0 : 1;
+  return writeImages(a, output, images, seconds) ? 0 : 1;
 }
 
 }  // namespace pipette::cli
