@@ -13,6 +13,7 @@
 
 #include "pipeline/cli/commands.hpp"
 #include "pipeline/image_io.hpp"
+#include "pipeline/shader_test/expectations.hpp"
 #include "pipeline/shader_test/shader_test_runner.hpp"
 
 namespace pipette::cli {
@@ -33,12 +34,14 @@ constexpr const char* kUsage =
     "  --piglit-root DIR  resolve relative paths against DIR\n"
     "  --results FILE     write path<TAB>result<TAB>seconds<TAB>message per file (TSV)\n"
     "  --dump-dir DIR     write each file's final framebuffer to DIR as PNG\n"
+    "  --expect FILE      compare with an expectations list (path<TAB>result<TAB>reason per\n"
+    "                     expected non-pass); exit 1 only on unexpected results, passes too\n"
     "  --verbose          print every result and the compiler output of failures\n";
 
 struct Options {
   std::vector<std::string> files;
   unsigned jobs = 0;
-  std::string piglitRoot, results, dumpDir;
+  std::string piglitRoot, results, dumpDir, expect;
   bool verbose = false, help = false;
 };
 
@@ -77,6 +80,8 @@ bool parseOptions(const Args& args, Options& o) {
       if (!value(o.results)) return false;
     } else if (a == "--dump-dir") {
       if (!value(o.dumpDir)) return false;
+    } else if (a == "--expect") {
+      if (!value(o.expect)) return false;
     } else if (a.starts_with("-")) {
       return std::fprintf(stderr, "pipette shader-test: unknown option '%s'\n%s", a.c_str(), kUsage), false;
     } else {
@@ -120,6 +125,16 @@ void report(const Options& o, const std::string& shown, const st::TestResult& r)
   if (r.status == st::TestStatus::Fail || o.verbose)
     for (const std::string& f : r.failures) std::printf("    %s\n", f.c_str());
   if (o.verbose && !r.diagnostics.empty()) std::printf("%s", r.diagnostics.c_str());
+}
+
+int checkExpectations(const Options& o, const std::vector<st::TestResult>& results) {
+  std::string error;
+  std::optional<st::Expectations> e = st::readExpectations(o.expect, &error);
+  if (!e) return std::fprintf(stderr, "pipette shader-test: %s\n", error.c_str()), 2;
+  std::vector<std::string> unexpected = st::compareWithExpectations(*e, o.files, results);
+  for (const std::string& u : unexpected) std::printf("%s\n", u.c_str());
+  std::printf("%zu unexpected result(s) against %s\n", unexpected.size(), o.expect.c_str());
+  return unexpected.empty() ? 0 : 1;
 }
 
 }  // namespace
@@ -168,6 +183,7 @@ int runShaderTest(const Args& args) {
     }
   }
   std::printf("%zu passed, %zu failed, %zu skipped\n", passed, failed, skipped);
+  if (!o.expect.empty()) return checkExpectations(o, results);
   return failed ? 1 : 0;
 }
 

@@ -1,8 +1,10 @@
-// Values are parsed as shader_runner parses them: floats with strtod, ints and uints with
-// strtol/strtoul in base 0 (so 0x... is hex), as many as the type has components.
+// Values are parsed as shader_runner parses them: floats with strtod (0x... is a float's bit
+// pattern), ints and uints with strtol/strtoul in base 0, as many as the type has components.
 #include "pipeline/shader_test/program_uniforms.hpp"
 
+#include <bit>
 #include <cerrno>
+#include <cstring>
 #include <cstdlib>
 
 namespace pipette::shader_test {
@@ -47,7 +49,9 @@ bool parseNumbers(const std::vector<std::string>& words, const UniformType& type
     }
     const char* s = words[size_t(k)].c_str();
     char* end = nullptr;
-    if (type.kind == ValueKind::Float) f.push_back(std::strtof(s, &end));
+    if (type.kind == ValueKind::Float && (std::strncmp(s, "0x", 2) == 0 || std::strncmp(s, "0X", 2) == 0))
+      f.push_back(std::bit_cast<float>(static_cast<uint32_t>(std::strtoul(s, &end, 16))));  // bit pattern
+    else if (type.kind == ValueKind::Float) f.push_back(std::strtof(s, &end));
     else if (type.kind == ValueKind::Int) i.push_back(static_cast<int32_t>(std::strtoll(s, &end, 0)));
     else i.push_back(static_cast<int32_t>(static_cast<uint32_t>(std::strtoull(s, &end, 0))));
     if (end == s) return false;
