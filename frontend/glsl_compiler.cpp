@@ -15,6 +15,7 @@
 #include "frontend/shader_lowering.hpp"
 #include "frontend/spirv_passes.hpp"
 #include "frontend/spirv_validator.hpp"
+#include "frontend/uniform_initializers.hpp"
 #include "frontend/version_directive.hpp"
 
 namespace pipette::frontend {
@@ -104,6 +105,15 @@ bool finishSpirv(const CompileOptions& options, CompiledShader& out) {
   return true;
 }
 
+// glslang warns that it drops uniform initializers; read them another way and drop the
+// warning instead, since the values are honoured (UniformData starts from them).
+void honourUniformInitializers(ShaderStage stage, CompiledShader& out) {
+  auto dropped = [](const Diagnostic& d) { return isDroppedInitializerWarning(d.message); };
+  if (std::none_of(out.diagnostics.begin(), out.diagnostics.end(), dropped)) return;
+  out.reflection.uniformInitializers = readUniformInitializers(out.sourceText, stage);
+  out.diagnostics.erase(std::remove_if(out.diagnostics.begin(), out.diagnostics.end(), dropped), out.diagnostics.end());
+}
+
 void compileInto(const ShaderSource& src, const CompileOptions& options, CompiledShader& out) {
   SourceText source(src.text);
   out.sourceText = source.text();
@@ -124,6 +134,7 @@ void compileInto(const ShaderSource& src, const CompileOptions& options, Compile
   annotateDeclarations(facts, source, out.reflection.inputs);
   annotateDeclarations(facts, source, out.reflection.outputs);
   restoreBoolUniforms(facts, out.reflection.uniforms);
+  honourUniformInitializers(src.stage, out);
   out.ok = !hasErrors(out.diagnostics);
 }
 

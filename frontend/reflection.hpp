@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "frontend/shader_source.hpp"
+#include "frontend/uniform_initializers.hpp"
 
 namespace pipette::frontend {
 
@@ -102,6 +103,7 @@ struct Reflection {
   std::vector<UniformBlock> blocks;
   std::vector<UniformVariable> uniforms;  // leaves of every block, block by block
   std::vector<SamplerBinding> samplers;
+  std::vector<UniformInitializer> uniformInitializers;  // `uniform T x = value;` (UniformData applies them)
   bool originUpperLeft = false;         // fragment: gl_FragCoord origin mode in the SPIR-V
   bool earlyFragmentTests = false;
   bool depthReplacing = false;

@@ -19,6 +19,24 @@ UniformData::UniformData(const Reflection& reflection, std::string_view blockNam
   for (const UniformVariable& u : reflection.uniforms)
     if (u.blockName == block->name && u.set == block->set && u.binding == block->binding) uniforms_.push_back(u);
   bytes_.assign(block->size, 0);
+  applyInitializers(reflection);
+}
+
+// Uniform initializers are the values uniforms start with (GLSL 1.20 section 4.3.5).
+void UniformData::applyInitializers(const Reflection& reflection) {
+  for (const UniformInitializer& init : reflection.uniformInitializers) {
+    if (!has(init.name)) continue;
+    if (init.kind == UniformInitializer::Kind::Float) {
+      std::vector<float> v(init.values.begin(), init.values.end());
+      set(init.name, std::span<const float>(v));
+    } else if (init.kind == UniformInitializer::Kind::Uint) {
+      std::vector<uint32_t> v(init.values.begin(), init.values.end());
+      set(init.name, std::span<const uint32_t>(v));
+    } else {
+      std::vector<int32_t> v(init.values.begin(), init.values.end());
+      set(init.name, std::span<const int32_t>(v));
+    }
+  }
 }
 
 bool UniformData::set(std::string_view name, std::span<const float> v, std::string* error) {

@@ -44,6 +44,7 @@ class UniformData {
     int firstElement = 0;
     bool indexed = false;
   };
+  void applyInitializers(const Reflection& reflection);
   bool setValues(std::string_view name, ValueKind kind, const void* values, size_t count, std::string* error);
   bool resolve(std::string_view name, Target& target, std::string* error) const;
   bool checkKind(const UniformVariable& u, ValueKind kind, std::string_view name, std::string* error) const;

@@ -176,3 +176,53 @@ TEST(UniformData, MissingBlockIsEmpty) {
 }
 
 }  // namespace pipette::frontend::test
+
+namespace pipette::frontend::test {
+namespace {
+
+// GLSL 1.20+ uniform initializers are the values the uniforms start with; glslang's SPIR-V
+// path drops them, the frontend reads them back and UniformData starts from them.
+TEST(UniformData, StartsFromUniformInitializers) {
+  CompiledShader shader = compileFs(R"(#version 120
+uniform float uScale = 2.5;
+uniform int uCount = -3;
+uniform bool uOn = true;
+uniform vec3 uTint = vec3(0.25, 0.5, 0.75);
+uniform mat2 uM[2] = mat2[2](mat2(1.0, 2.0, 3.0, 4.0), mat2(5.0));
+uniform float uPlain;
+void main() {
+  gl_FragColor = vec4(uTint * uScale * float(uCount) * uM[1][1].y, uOn ? uPlain : 0.0);
+}
+)");
+  ASSERT_TRUE(shader.ok) << allDiagnostics(shader);
+  for (const Diagnostic& d : shader.diagnostics) EXPECT_EQ(d.message.find("Ignoring initializer"), std::string::npos);
+  UniformData data(shader.reflection);
+  const Reflection& r = shader.reflection;
+  auto f = [&](const char* name, uint32_t extra = 0) {
+    float v;
+    std::memcpy(&v, data.bytes().data() + r.findUniform(name)->offset + extra, 4);
+    return v;
+  };
+  auto w = [&](const char* name) {
+    uint32_t v;
+    std::memcpy(&v, data.bytes().data() + r.findUniform(name)->offset, 4);
+    return v;
+  };
+  EXPECT_EQ(f("uScale"), 2.5f);
+  EXPECT_EQ(int32_t(w("uCount")), -3);
+  EXPECT_EQ(w("uOn"), 1u);
+  EXPECT_EQ(f("uTint", 8), 0.75f);
+  const UniformVariable* m = r.findUniform("uM");
+  ASSERT_TRUE(m);
+  // uM[1] = mat2(5): column 1 is (0, 5).
+  EXPECT_EQ(f("uM", m->arrayStride + m->matrixStride + 4), 5.0f);
+  EXPECT_EQ(f("uM", m->matrixStride), 3.0f);  // uM[0] column 1 row 0
+  EXPECT_EQ(f("uPlain"), 0.0f);
+  // Setting a value still overrides the initializer.
+  float scale = 7.0f;
+  ASSERT_TRUE(data.set("uScale", std::span<const float>(&scale, 1)));
+  EXPECT_EQ(f("uScale"), 7.0f);
+}
+
+}  // namespace
+}  // namespace pipette::frontend::test
