@@ -29,16 +29,33 @@ class InitializerCollector : public glslang::TIntermTraverser {
   void collect(const glslang::TIntermSymbol& symbol) {
     const glslang::TType& type = symbol.getType();
     const glslang::TConstUnionArray& constants = symbol.getConstArray();
-    if (type.getQualifier().storage != glslang::EvqUniform || constants.empty() || type.isStruct()) return;
+    if (type.getQualifier().storage != glslang::EvqUniform || constants.empty()) return;
+    int at = 0;
+    collectValue(type, symbol.getName().c_str(), constants, at);
+  }
+
+  // Structs (and arrays of them) become one initializer per leaf member, named as
+  // UniformData names them ("s.v", "s[1].f"); glslang folds the constant in member order.
+  void collectValue(const glslang::TType& type, const std::string& name, const glslang::TConstUnionArray& c, int& at) {
+    if (type.isStruct()) {
+      if (type.isArray()) {
+        glslang::TType element(type, 0);
+        for (int i = 0; i < type.getOuterArraySize(); ++i) collectValue(element, name + "[" + std::to_string(i) + "]", c, at);
+        return;
+      }
+      for (const glslang::TTypeLoc& member : *type.getStruct())
+        collectValue(*member.type, name + "." + member.type->getFieldName().c_str(), c, at);
+      return;
+    }
     UniformInitializer u;
-    u.name = symbol.getName().c_str();
-    for (int i = 0; i < constants.size(); ++i) {
-      const glslang::TConstUnion& c = constants[i];
-      switch (c.getType()) {
-        case glslang::EbtInt: u.kind = UniformInitializer::Kind::Int; u.values.push_back(c.getIConst()); break;
-        case glslang::EbtUint: u.kind = UniformInitializer::Kind::Uint; u.values.push_back(c.getUConst()); break;
-        case glslang::EbtBool: u.kind = UniformInitializer::Kind::Bool; u.values.push_back(c.getBConst() ? 1 : 0); break;
-        default: u.values.push_back(c.getDConst()); break;
+    u.name = name;
+    const int count = type.computeNumComponents();
+    for (int i = 0; i < count && at < c.size(); ++i, ++at) {
+      switch (c[at].getType()) {
+        case glslang::EbtInt: u.kind = UniformInitializer::Kind::Int; u.values.push_back(c[at].getIConst()); break;
+        case glslang::EbtUint: u.kind = UniformInitializer::Kind::Uint; u.values.push_back(c[at].getUConst()); break;
+        case glslang::EbtBool: u.kind = UniformInitializer::Kind::Bool; u.values.push_back(c[at].getBConst() ? 1 : 0); break;
+        default: u.values.push_back(c[at].getDConst()); break;
       }
     }
     out_.push_back(std::move(u));

@@ -33,13 +33,12 @@ PIPETTE_F1(Radians, x * 0.017453292519943295f)
 PIPETTE_F1(Degrees, x * 57.29577951308232f)
 PIPETTE_F1(Sqrt, std::sqrt(x))
 PIPETTE_F1(InverseSqrt, 1.0f / std::sqrt(x))
-PIPETTE_F2(FMin, y < x ? y : x)
-PIPETTE_F2(FMax, x < y ? y : x)
-PIPETTE_F2(NMin, std::fmin(x, y))
-PIPETTE_F2(NMax, std::fmax(x, y))
+// GLSL leaves min/max with a NaN operand undefined; like llvmpipe (and what piglit's NaN
+// tests expect), they return the other operand, as IEEE minNum/maxNum do.
+PIPETTE_F2(FMin, std::fmin(x, y))
+PIPETTE_F2(FMax, std::fmax(x, y))
 PIPETTE_F2(Step, y < x ? 0.0f : 1.0f)  // step(edge = x, value = y)
-PIPETTE_F3(FClamp, std::min(std::max(x, y), z))
-PIPETTE_F3(NClamp, std::fmin(std::fmax(x, y), z))
+PIPETTE_F3(FClamp, std::fmin(std::fmax(x, y), z))  // a NaN x clamps to minVal
 PIPETTE_F3(FMix, x * (1.0f - z) + y * z)
 PIPETTE_F3(Fma, std::fma(x, y, z))
 PIPETTE_F3(SmoothStep, ([](float e0, float e1, float v) {
@@ -293,8 +292,8 @@ Handler elementwise450(uint32_t op, int* operands) {
     case GLSLstd450Pow: return opVectorBinary<vmath::pow>;
     case GLSLstd450FMin: return binaryHandler<float, float, FMin>;
     case GLSLstd450FMax: return binaryHandler<float, float, FMax>;
-    case GLSLstd450NMin: return binaryHandler<float, float, NMin>;
-    case GLSLstd450NMax: return binaryHandler<float, float, NMax>;
+    case GLSLstd450NMin: return binaryHandler<float, float, FMin>;
+    case GLSLstd450NMax: return binaryHandler<float, float, FMax>;
     case GLSLstd450SMin: return binaryHandler<int32_t, int32_t, SMin>;
     case GLSLstd450SMax: return binaryHandler<int32_t, int32_t, SMax>;
     case GLSLstd450UMin: return binaryHandler<uint32_t, uint32_t, UMin>;
@@ -305,7 +304,7 @@ Handler elementwise450(uint32_t op, int* operands) {
   *operands = 3;
   switch (op) {
     case GLSLstd450FClamp: return ternaryHandler<float, float, FClamp>;
-    case GLSLstd450NClamp: return ternaryHandler<float, float, NClamp>;
+    case GLSLstd450NClamp: return ternaryHandler<float, float, FClamp>;
     case GLSLstd450SClamp: return ternaryHandler<int32_t, int32_t, SClamp>;
     case GLSLstd450UClamp: return ternaryHandler<uint32_t, uint32_t, UClamp>;
     case GLSLstd450FMix: return ternaryHandler<float, float, FMix>;

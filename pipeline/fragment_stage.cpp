@@ -53,6 +53,12 @@ void FragmentStage::bindVaryings(const VertexOutputLayout& layout, const fronten
     return slot ? int32_t(slot->offset) : -1;
   };
   for (const interp::InterfaceVariable& v : module_->inputs) {
+    if (v.builtIn == spv::BuiltInClipDistance && layout.clip.clipDistanceCount) {
+      // gl_ClipDistance read in the fragment shader: the vertex values, interpolated.
+      varyings_.push_back({v.memoryOffset, std::min(v.words, layout.clip.clipDistanceCount), 4,
+                           -1, InterpolationMode::Smooth});
+      continue;
+    }
     if (v.builtIn >= 0) continue;
     const frontend::VaryingLink* found = nullptr;
     for (const frontend::VaryingLink& l : link.varyings)

@@ -37,6 +37,23 @@ bool decodeInto(const frontend::CompiledShader& shader, std::shared_ptr<const in
   return true;
 }
 
+// GL uniforms belong to the program, not to a stage: an initializer written in one stage is
+// the starting value of the same uniform declared (without one) in the other.
+void shareUniformInitializers(frontend::Reflection& a, frontend::Reflection& b) {
+  auto missing = [](const frontend::Reflection& r, const std::string& name) {
+    for (const frontend::UniformInitializer& i : r.uniformInitializers)
+      if (i.name == name) return false;
+    return true;
+  };
+  std::vector<frontend::UniformInitializer> toA, toB;
+  for (const frontend::UniformInitializer& i : b.uniformInitializers)
+    if (missing(a, i.name)) toA.push_back(i);
+  for (const frontend::UniformInitializer& i : a.uniformInitializers)
+    if (missing(b, i.name)) toB.push_back(i);
+  a.uniformInitializers.insert(a.uniformInitializers.end(), toA.begin(), toA.end());
+  b.uniformInitializers.insert(b.uniformInitializers.end(), toB.begin(), toB.end());
+}
+
 }  // namespace
 
 ProgramResult buildProgram(const frontend::ShaderSource& vertex, const frontend::ShaderSource& fragment,
@@ -51,6 +68,7 @@ ProgramResult buildProgram(const frontend::ShaderSource& vertex, const frontend:
   append(p.vertexShader.diagnostics);
   append(p.fragmentShader.diagnostics);
   if (!p.vertexShader.ok || !p.fragmentShader.ok) return result;
+  shareUniformInitializers(p.vertexShader.reflection, p.fragmentShader.reflection);
   p.link = frontend::linkStages(p.vertexShader, p.fragmentShader);
   append(p.link.diagnostics);
   if (!p.link.ok) return result;

@@ -224,5 +224,25 @@ void main() {
   EXPECT_EQ(f("uScale"), 7.0f);
 }
 
+TEST(UniformData, StructInitializersSetEveryMember) {
+  CompiledShader shader = compileFs(R"(#version 120
+struct S { float f; vec4 v; };
+uniform S s = S(2.0, vec4(0.0, 0.5, 0.25, 1.0));
+uniform S arr[2] = S[2](S(1.0, vec4(1.0)), S(3.0, vec4(4.0)));
+void main() { gl_FragColor = s.f * s.v + arr[1].f * arr[1].v; }
+)");
+  ASSERT_TRUE(shader.ok) << allDiagnostics(shader);
+  UniformData data(shader.reflection);
+  auto f = [&](const char* name, uint32_t extra = 0) {
+    float v;
+    std::memcpy(&v, data.bytes().data() + shader.reflection.findUniform(name)->offset + extra, 4);
+    return v;
+  };
+  EXPECT_EQ(f("s.f"), 2.0f);
+  EXPECT_EQ(f("s.v", 8), 0.25f);
+  EXPECT_EQ(f("arr[1].f"), 3.0f);
+  EXPECT_EQ(f("arr[1].v", 12), 4.0f);
+}
+
 }  // namespace
 }  // namespace pipette::frontend::test

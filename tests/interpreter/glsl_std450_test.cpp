@@ -96,5 +96,21 @@ TEST(GlslStd450, PackUnpackRoundTrip) {
   EXPECT_FLOAT_EQ(r.out[0][3], 1.0f);  // clamped
 }
 
+TEST(GlslStd450, MinMaxClampReturnTheNumberBesideANaN) {
+  LaneRun r = runBody("", R"(
+      %zero = OpFSub %f32 %f0 %f0
+      %nan = OpFDiv %f32 %zero %zero
+      %x = OpCompositeExtract %f32 %a 0
+      %mx = OpExtInst %f32 %std FMax %nan %x
+      %mn = OpExtInst %f32 %std FMin %x %nan
+      %cl = OpExtInst %f32 %std FClamp %nan %f1 %f2
+      %v = OpCompositeConstruct %v4f %mx %mn %cl %f0
+      OpStore %out0 %v
+      OpReturn)", {3.0f, 0, 0, 0}, {});
+  EXPECT_EQ(r.out[0][0], 3.0f);
+  EXPECT_EQ(r.out[0][1], 3.0f);
+  EXPECT_EQ(r.out[0][2], 1.0f);
+}
+
 }  // namespace
 }  // namespace pipette::test

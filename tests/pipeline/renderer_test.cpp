@@ -218,6 +218,30 @@ TEST(Renderer, ImageIsByteIdenticalForAnyThreadCount) {
   }
 }
 
+// GL uniforms are program-wide: a value initialized in the vertex shader is the starting
+// value of the fragment shader's uniform of the same name.
+TEST(Renderer, UniformInitializerInOneStageFeedsTheOther) {
+  ShaderProgram p = makeProgram(R"(#version 120
+attribute vec3 aPosition;
+uniform float k = 0.5;
+void main() { gl_Position = vec4(aPosition * k * 2.0, 1.0); }
+)", R"(#version 120
+uniform float k;
+void main() { gl_FragColor = vec4(k); }
+)");
+  ASSERT_TRUE(p.vertex);
+  Framebuffer fb({8, 8, {ColorFormat::Rgba8Unorm}, false});
+  fb.clearColor(glm::vec4(0.0f));
+  frontend::UniformData fu(p.fragmentShader.reflection), vu(p.vertexShader.reflection);
+  DrawCall call = quadDraw(p, 0.0f, {0, 0, 0});
+  call.state.viewport = {0, 0, 8, 8};
+  call.vertexUniforms = {uniforms(vu)};
+  call.fragmentUniforms = {uniforms(fu)};
+  Renderer renderer;
+  ASSERT_TRUE(renderer.draw(call, fb).ok);
+  EXPECT_EQ(fb.colorTarget(0).readRgba8()[0], 128);
+}
+
 TEST(Renderer, RunawayFragmentShaderStopsWithItsLine) {
   ShaderProgram p = makeProgram(kFlatVs, R"(#version 330 core
 in vec3 vColor;
