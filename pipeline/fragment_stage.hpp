@@ -45,6 +45,12 @@ class FragmentStage {
     const float* f = batch_.floats(slot.variable->memoryOffset + slot.firstWord * uint32_t(interp::kLanes)) + lane;
     return glm::vec4(f[0], f[interp::kLanes], f[2 * interp::kLanes], f[3 * interp::kLanes]);
   }
+  // The output at `location` as [component][lane] floats when it is a float vec4, else null.
+  const float* colorFloats(uint32_t location) const {
+    const ColorSlot& slot = colorSlots_[location];
+    if (slot.words != 4 || slot.variable->scalar != interp::ScalarKind::Float) return nullptr;
+    return batch_.floats(slot.variable->memoryOffset + slot.firstWord * uint32_t(interp::kLanes));
+  }
   bool writesDepth() const { return fragDepth_ != nullptr; }
   float depth(uint32_t lane) const;
   uint32_t colorLocations() const { return static_cast<uint32_t>(colorSlots_.size()); }

@@ -46,6 +46,9 @@ class ColorTarget {
     }
   }
 
+  // RGBA8 targets: the 4 bytes of pixel (x, y), for the renderer's plain-store fast path.
+  uint8_t* rgba8At(uint32_t x, uint32_t y) { return bytes_.data() + index(x, y); }
+
   // Raw storage, bottom row first, 4 channels a pixel. Only the one matching format() is filled.
   std::span<const uint8_t> bytes() const { return bytes_; }
   std::span<const float> floats() const { return floats_; }

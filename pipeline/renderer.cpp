@@ -178,6 +178,14 @@ bool shadeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger, c
     return false;
   }
   const uint32_t targets = std::min<uint32_t>(stage.colorLocations(), c.framebuffer.colorTargetCount());
+  // Plain stores (RGBA8, no blending, every channel written) convert straight from the batch.
+  std::array<const float*, kMaxColorTargets> plain{};
+  for (uint32_t t = 0; t < targets; ++t) {
+    const ColorTargetState& ts = c.call.state.targets[t];
+    if (stage.hasColorOutput(t) && !ts.blend.enable && ts.writeMask == kColorWriteAll &&
+        c.framebuffer.colorTarget(t).isUnorm())
+      plain[t] = stage.colorFloats(t);
+  }
   for (uint32_t s = 0; s < slots; ++s)
     for (uint32_t l = 0; l < kQuadLanes; ++l) {
       if (!((coverage[s] >> l) & 1u)) continue;
@@ -188,8 +196,14 @@ bool shadeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger, c
       if (stage.discarded(lane)) continue;
       if (!c.earlyDepth && !merger.testDepth(x, y, stage.writesDepth() ? stage.depth(lane) : bary[s].z[l])) continue;
       ++w.stats.fragmentsWritten;
-      for (uint32_t target = 0; target < targets; ++target)
-        if (stage.hasColorOutput(target)) merger.writeColor(target, x, y, stage.color(target, lane));
+      for (uint32_t target = 0; target < targets; ++target) {
+        if (const float* f = plain[target]) {
+          uint8_t* px = c.framebuffer.colorTarget(target).rgba8At(x, y);
+          for (uint32_t ch = 0; ch < 4; ++ch) px[ch] = toUnorm8(f[ch * interp::kLanes + lane]);
+        } else if (stage.hasColorOutput(target)) {
+          merger.writeColor(target, x, y, stage.color(target, lane));
+        }
+      }
     }
   return true;
 }
