@@ -169,14 +169,11 @@ void ModuleDecoder::decodeHeaderInstruction(const RawInstruction& ri) {
       if (ri.operand(2) == spv::ExecutionModeDepthReplacing) m.writesFragDepth = true;
       if (ri.operand(2) == spv::ExecutionModeEarlyFragmentTests) m.earlyFragmentTests = true;
       break;
-    case spv::OpString:
-      stringById_[ri.operand(1)] = literalString(ri, 2);
-      break;
     case spv::OpName:
       if (ri.operand(1) < m.names.size()) m.names[ri.operand(1)] = literalString(ri, 2);
       break;
     case spv::OpMemberName:
-      d_.memberNames[(uint64_t(ri.operand(1)) << 16) | ri.operand(2)] = literalString(ri, 3);
+      d_.memberNames[(uint64_t(ri.operand(1)) << 32) | ri.operand(2)] = literalString(ri, 3);
       break;
     case spv::OpDecorate:
       d_.decorations[ri.operand(1)].push_back({ri.operand(2), ri.operand(3)});

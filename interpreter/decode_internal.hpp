@@ -67,7 +67,6 @@ class ModuleDecoder {
   std::vector<RawInstruction> raw_;
   bool entryFound_ = false;
   uint32_t entryId_ = 0;
-  std::vector<uint32_t> entryInterface_;
   std::unordered_map<uint32_t, std::string> stringById_;
   std::unordered_map<uint32_t, uint32_t> fileIndexByString_;
   std::unordered_map<uint64_t, uint32_t> lineIndexByKey_;

@@ -114,7 +114,7 @@ void ModuleDecoder::addInterfaceVariable(uint32_t varId, uint32_t offset, bool o
       InterfaceVariable v = base(varId);
       v.builtIn = static_cast<int32_t>(
           d_.memberDecoration(typeId, i, spv::DecorationBuiltIn).value_or(~0u));
-      auto name = d_.memberNames.find((uint64_t(typeId) << 16) | i);
+      auto name = d_.memberNames.find((uint64_t(typeId) << 32) | i);
       v.name = name != d_.memberNames.end() ? name->second : "";
       v.typeId = t.members[i];
       v.words = m.types[v.typeId].words;

@@ -72,7 +72,7 @@ class Decoder {
   uint32_t glslStd450Set = ~0u;  // OpExtInstImport id of GLSL.std.450
   std::vector<uint32_t> ignoredExtSets;  // NonSemantic.* imports: their OpExtInst are no-ops
   std::unordered_map<uint32_t, uint32_t> functionIndexById;
-  std::unordered_map<uint32_t, std::string> memberNames;  // (type<<16|member) -> name
+  std::unordered_map<uint64_t, std::string> memberNames;  // (type << 32 | member) -> name
   std::unordered_map<uint32_t, std::vector<uint32_t>> constWords;  // constant id -> its words
 
   // Set per decoded function body.

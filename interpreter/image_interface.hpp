@@ -28,6 +28,7 @@ struct SampleRequest {
   bool hasMinLod = false;
   std::array<float, kLanes> minLod{};
   bool integerCoords = false;               // texelFetch: coord holds int bits, lod is an int level
+  int32_t gatherComponent = -1;             // textureGather: the component of the 4 texels (0..3)
   LaneMask lanes = 0;                       // lanes whose result matters
 };
 
@@ -44,6 +45,12 @@ class SampledImage {
   // textureSize at a level: width, height, depth or layers (unused components 0).
   virtual std::array<int32_t, 3> size(int32_t level) const = 0;
   virtual int32_t levels() const = 0;
+  // textureQueryLod: out[0] the mip level that would be accessed, out[1] the computed LOD
+  // relative to the base level (float bits). The default answers (0, 0).
+  virtual void queryLod(const SampleRequest& req, SampleResult& out) const {
+    for (auto& component : out) component.fill(0u);
+    (void)req;
+  }
 };
 
 }  // namespace pipette::interp

@@ -1,5 +1,5 @@
 // Image instructions: sampling (implicit and explicit level of detail, depth comparison,
-// projection, offsets, gradients), texel fetch and size queries. The interpreter only
+// projection, offsets, gradients), texel fetch, gathers, and size and level queries. The interpreter only
 // gathers per-lane operands into a SampleRequest; filtering belongs to the SampledImage
 // (pipeline/texture). Implicit LOD comes from quad differences of the coordinates, exactly
 // as a GPU derives it from the 2x2 quad.
@@ -12,12 +12,12 @@ namespace pipette::interp {
 namespace {
 
 enum SampleFlags : uint16_t {
-  kDref = 1, kProj = 2, kExplicit = 4, kFetch = 8,
+  kDref = 1, kProj = 2, kExplicit = 4, kFetch = 8, kGather = 16, kQueryLod = 32,
 };
 
 // extra layout for sampling instructions.
 enum ExtraSlot : uint32_t {
-  kMask, kBias, kLod, kGradX, kGradY, kOffset, kMinLod, kCoordWords, kDrefReg, kSlots
+  kMask, kBias, kLod, kGradX, kGradY, kOffset, kMinLod, kCoordWords, kDrefReg, kComponentReg, kSlots
 };
 
 const SampledImage* imageFor(const ExecState& s, uint32_t handle) {
@@ -93,6 +93,8 @@ void opSample(ExecState& s, const Instruction& in) {
   gatherCoordinates(s, in, e, req);
   gatherOperands(s, in, e, req);
   if (req.integerCoords && (e[kMask] & spv::ImageOperandsLodMask)) req.explicitLod = true;
+  if (in.aux & kGather)  // the component is a constant: every lane holds the same value
+    req.gatherComponent = e[kComponentReg] == kNoReg ? 0 : s.creg<int32_t>(e[kComponentReg])[0];
   SampleResult result{};
   // All lanes of a draw normally use one sampler; group lanes by handle otherwise.
   LaneMask remaining = s.active;
@@ -107,7 +109,10 @@ void opSample(ExecState& s, const Instruction& in) {
     SampleResult part{};
     if (image) {
       req.lanes = group;
-      image->sample(req, part);
+      if (in.aux & kQueryLod) image->queryLod(req, part);
+      else image->sample(req, part);
+    } else if (in.aux & (kQueryLod | kGather)) {
+      // an unbound sampler: queries and gathers read zeros
     } else {  // an unbound sampler reads (0, 0, 0, 1), as in OpenGL
       for (uint32_t l = 0; l < kLanes; ++l) part[3][l] = 0x3f800000u;
     }
@@ -157,6 +162,7 @@ void lowerSample(Decoder& d, const RawInstruction& ri, uint16_t flags) {
   uint32_t next = 5;
   std::vector<uint32_t> extra(kSlots, kNoReg);
   if (flags & kDref) extra[kDrefReg] = d.reg(ri.operand(next++));
+  else if (flags & kGather) extra[kComponentReg] = d.reg(ri.operand(next++));
   uint32_t mask = next < ri.wordCount ? ri.w[next++] : 0;
   extra[kMask] = mask;
   auto take = [&](uint32_t bit, ExtraSlot slot) {
@@ -219,10 +225,11 @@ bool lowerImage(Decoder& d, const RawInstruction& ri) {
       in.a = d.reg(ri.operand(3));
       return true;
     }
-    case spv::OpImageGather: case spv::OpImageDrefGather: case spv::OpImageQueryLod:
+    case spv::OpImageGather: lowerSample(d, ri, kGather); return true;
+    case spv::OpImageDrefGather: lowerSample(d, ri, kGather | kDref); return true;
+    case spv::OpImageQueryLod: lowerSample(d, ri, kQueryLod); return true;
     case spv::OpImageRead: case spv::OpImageWrite:
-      d.refuse(ri, std::string(opcodeName(ri.op)) + " (textureGather, textureQueryLod, image "
-                       "load/store) is not implemented yet");
+      d.refuse(ri, std::string(opcodeName(ri.op)) + " (image load/store) is not implemented yet");
       return true;
     default:
       return false;
