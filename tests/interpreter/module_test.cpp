@@ -30,24 +30,24 @@ TEST(Module, RefusesUnsupportedCapabilityByName) {
 }
 
 TEST(Module, RefusesUnimplementedInstructionWithSourceLine) {
+  // Storage images (imageLoad) are valid SPIR-V for a fragment shader, and not implemented.
   std::string text = fragmentModule(R"(
-      %img = OpTypeImage %f32 2D 0 0 0 1 Unknown
-      %simg = OpTypeSampledImage %img
-      %psimg = OpTypePointer UniformConstant %simg
-      %tex = OpVariable %psimg UniformConstant)", R"(
+      %img = OpTypeImage %f32 2D 0 0 0 2 Rgba32f
+      %pimg = OpTypePointer UniformConstant %img
+      %tex = OpVariable %pimg UniformConstant
+      %v2i = OpTypeVector %i32 2
+      %c00 = OpConstantComposite %v2i %i0 %i0)", R"(
       OpLine %file 12 5
-      %s = OpLoad %simg %tex
-      %coord = OpVectorShuffle %v2f %a %a 0 1
-      %q = OpImageQueryLod %v2f %s %coord
-      OpStore %out0 %a
+      %s = OpLoad %img %tex
+      %texel = OpImageRead %v4f %s %c00
+      OpStore %out0 %texel
       OpReturn)");
-  text.insert(text.find("OpCapability Shader"), "OpCapability ImageQuery\n");
   text.insert(text.find("OpName %in0"), "%file = OpString \"student.frag\"\n");
   text.insert(text.find("%void = OpTypeVoid"), "OpDecorate %tex Binding 0\nOpDecorate %tex DescriptorSet 0\n");
   std::string error;
   auto m = assembleModule(text, &error);
   EXPECT_FALSE(m);
-  EXPECT_NE(error.find("OpImageQueryLod"), std::string::npos) << error;
+  EXPECT_NE(error.find("OpImageRead"), std::string::npos) << error;
   EXPECT_NE(error.find("student.frag:12:5"), std::string::npos) << error;
 }
 
