@@ -1,6 +1,7 @@
-// Textures as the interpreter samples them: a mip chain of RGBA float texels (1D, 2D, 3D,
-// rectangle, 1D/2D arrays) with GL sampler state — nearest/linear filtering, mipmap
-// selection from the LOD, wrap modes, border colour, depth comparison and depth texture mode.
+// Textures as the interpreter samples them: a mip chain of RGBA texels (1D, 2D, 3D, cube,
+// rectangle, 1D/2D/cube arrays; float or integer formats) with GL sampler state —
+// nearest/linear filtering, mipmap selection from the LOD, wrap modes, border colour, depth
+// comparison and depth texture mode, cube-map face selection, textureGather and textureQueryLod.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -24,6 +25,10 @@ enum class TextureFilter : uint8_t {
 
 enum class TextureWrap : uint8_t { Repeat, MirroredRepeat, ClampToEdge, ClampToBorder };
 
+// What the texels are: normalized/float formats sample as floats; integer formats (isampler,
+// usampler) hold whole numbers (exact up to 2^24) and return int or uint bits.
+enum class TexelFormat : uint8_t { Float, Int, Uint };
+
 // GL_DEPTH_TEXTURE_MODE (compatibility profile): how a depth value r becomes RGBA.
 enum class DepthTextureMode : uint8_t { Luminance, Intensity, Alpha, Red };
 
@@ -41,8 +46,9 @@ struct SamplerState {
   DepthTextureMode depthMode = DepthTextureMode::Luminance;
 };
 
-// One mip level: width x height x depth texels (depth = layers for arrays), 4 floats each,
-// row by row from t = 0 (the bottom of a GL image).
+// One mip level: width x height x depth texels (depth = layers for arrays; 6 faces a layer
+// for cube maps, in GL's order +X -X +Y -Y +Z -Z), 4 floats each, row by row from t = 0
+// (the bottom of a GL image).
 struct TextureLevel {
   int32_t width = 1, height = 1, depth = 1;
   std::vector<float> texels;
@@ -58,6 +64,7 @@ class Texture : public interp::SampledImage {
   interp::ImageDim dim() const override { return dim_; }
   bool arrayed() const override { return arrayed_; }
   void sample(const interp::SampleRequest& req, interp::SampleResult& out) const override;
+  void queryLod(const interp::SampleRequest& req, interp::SampleResult& out) const override;
   std::array<int32_t, 3> size(int32_t level) const override;
   int32_t levels() const override { return static_cast<int32_t>(levels_.size()); }
 
@@ -70,16 +77,21 @@ class Texture : public interp::SampledImage {
   // Depth formats sample as DepthTextureMode of r unless compared (a Dref lookup).
   void setDepthFormat(bool depth) { depthFormat_ = depth; }
   bool depthFormat() const { return depthFormat_; }
+  void setFormat(TexelFormat format) { format_ = format; }
+  TexelFormat format() const { return format_; }
 
   // GL texture completeness (3.8.14): an incomplete texture samples as (0, 0, 0, 1).
   bool complete() const;
 
  private:
   struct Lookup;
+  Lookup lookupFor(const interp::SampleRequest& req, uint32_t lane) const;
   glm::vec4 sampleLane(const interp::SampleRequest& req, uint32_t lane) const;
   glm::vec4 fetchLane(const interp::SampleRequest& req, uint32_t lane) const;
-  float lambda(const interp::SampleRequest& req, uint32_t lane, int32_t level) const;
+  float unclampedLambda(const interp::SampleRequest& req, uint32_t lane, const Lookup& at) const;
+  float lambda(const interp::SampleRequest& req, uint32_t lane, const Lookup& at) const;
   glm::vec4 filterLevel(int32_t level, bool linear, const Lookup& at) const;
+  glm::vec4 gatherLevel(int32_t level, int32_t component, const Lookup& at) const;
   glm::vec4 texelOrBorder(const TextureLevel& image, std::array<int32_t, 3> i, const Lookup& at) const;
   glm::vec4 applyDepthMode(float r) const;
   int32_t spatialDims() const;
@@ -90,6 +102,7 @@ class Texture : public interp::SampledImage {
   std::vector<TextureLevel> levels_;
   SamplerState sampler_;
   bool depthFormat_ = false;
+  TexelFormat format_ = TexelFormat::Float;
 };
 
 }  // namespace pipette::pipeline
