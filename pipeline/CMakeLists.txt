@@ -2,10 +2,11 @@
 file(GLOB PIPELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 find_package(tinyobjloader REQUIRED)
 find_package(tomlplusplus REQUIRED)
+find_package(JPEG REQUIRED)
 if(PIPELINE_SOURCES)
   add_library(pipette_pipeline STATIC ${PIPELINE_SOURCES})
   target_link_libraries(pipette_pipeline PUBLIC pipette_interpreter pipette_frontend glm::glm PNG::PNG Threads::Threads)
-  target_link_libraries(pipette_pipeline PRIVATE tinyobjloader::tinyobjloader tomlplusplus::tomlplusplus)
+  target_link_libraries(pipette_pipeline PRIVATE tinyobjloader::tinyobjloader tomlplusplus::tomlplusplus JPEG::JPEG)
   # The built-in demo's shaders are the examples themselves, embedded at build time
   # (example_shaders.hpp), so `pipette render` needs no files at run time.
   set(PIPETTE_EMBEDDED_SHADERS examples/flat.vert examples/flat.frag examples/gouraud.vert examples/gouraud.frag

@@ -38,6 +38,7 @@ struct ShadertoyUniform {
 constexpr ShadertoyUniform kShadertoyUniforms[] = {
     {"vec3", "iResolution"}, {"float", "iTime"},  {"float", "iTimeDelta"}, {"float", "iFrameRate"},
     {"int", "iFrame"},       {"vec4", "iMouse"},  {"vec4", "iDate"},       {"float", "iSampleRate"},
+    {"sampler2D", "iChannel0"}, {"sampler2D", "iChannel1"}, {"sampler2D", "iChannel2"}, {"sampler2D", "iChannel3"},
 };
 
 bool declaresUniform(const std::string& code, const char* name) {

@@ -13,6 +13,7 @@
 #include <glm/vec4.hpp>
 
 #include "pipeline/state.hpp"
+#include "pipeline/texture_loader.hpp"
 
 namespace pipette::pipeline {
 
@@ -63,6 +64,19 @@ struct ShaderRef {
   bool empty() const { return path.empty() && !text; }
 };
 
+// An image bound to a sampler by name (--texture, a positional image, or a scene file's
+// [textures] / [objects.textures]). `sampler` may name an array element ("uTex[1]").
+struct TextureSpec {
+  std::string sampler;
+  std::string source;       // an image file (PNG or JPEG), or "checkerboard", "rgbw", "uv"
+  TextureOptions options;
+  bool positional = false;  // glslViewer's u_tex0.. / Shadertoy's iChannel0..: no warning when undeclared
+  // Where it was written, for messages, as UniformSetting.
+  std::string file;
+  int line = 0, column = 0;
+  std::string argument;
+};
+
 // Model matrix = translate * rotateZ * rotateY * rotateX * scale (rotations in degrees, so
 // a point is scaled, then rotated about x, y, z in that order, then moved).
 struct Transform {
@@ -91,6 +105,7 @@ struct SceneObject {
   std::optional<glm::vec3> color = glm::vec3(0.85f, 0.45f, 0.20f);
   float shininess = 32.0f;
   std::vector<UniformSetting> uniforms;  // after the built-in values, before --set
+  std::vector<TextureSpec> textures;     // after the scene's, before the command line's
   DepthState depth{true, CompareFunc::Less, true, 1.0f};
   RasterState raster;
   BlendState blend;
@@ -112,6 +127,7 @@ struct Scene {
   int32_t frame = 0;
   std::optional<glm::vec2> mouse;  // pixels from the bottom-left; nullopt = image centre
   std::vector<UniformSetting> uniforms;  // every object, before the object's own
+  std::vector<TextureSpec> textures;     // every object; an object's own win
   std::vector<SceneObject> objects;
 };
 

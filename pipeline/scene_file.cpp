@@ -3,6 +3,8 @@
 // error at its line instead of a silently ignored setting.
 #include "pipeline/scene_file.hpp"
 
+#include "pipeline/procedural_textures.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -142,6 +144,48 @@ std::vector<UniformSetting> readUniforms(const Reader& r, const toml::node& n, c
   if (!t) r.fail(n, where + " must be a table of name = value");
   std::vector<UniformSetting> out;
   readUniformTable(r, *t, "", out);
+  return out;
+}
+
+// One texture: `uTex = "brick.png"`, or a table `uTex = { file = "brick.png", filter =
+// "nearest", wrap = "clamp_to_edge", srgb = true, border = [1, 0, 0, 1] }`.
+TextureSpec readTexture(const Reader& r, const std::string& sampler, const toml::node& n, const std::string& where) {
+  TextureSpec spec;
+  spec.sampler = sampler;
+  spec.file = r.path();
+  spec.line = int(n.source().begin.line);
+  spec.column = int(n.source().begin.column);
+  auto source = [&](const toml::node& v) {
+    std::string s = r.string(v, "texture " + sampler);
+    return isNamedImage(s) ? s : r.resolvePath(s);
+  };
+  if (n.is_string()) return spec.source = source(n), spec;
+  const toml::table* t = n.as_table();
+  if (!t) r.fail(n, "texture " + sampler + " must be a file name in quotes or a table { file = \"...\", filter = ... }");
+  r.checkKeys(*t, {"file", "filter", "wrap", "srgb", "border"}, where + "." + sampler);
+  const toml::node* file = t->get("file");
+  if (!file) r.fail(n, "texture " + sampler + " needs file = \"image.png\" (or \"checkerboard\", \"rgbw\", \"uv\")");
+  spec.source = source(*file);
+  if (const toml::node* v = t->get("filter")) {
+    auto f = parseTextureFilter(r.string(*v, "filter"));
+    if (!f) r.fail(*v, "filter '" + r.string(*v, "filter") + "' is not one of: " + kTextureFilterNames);
+    spec.options.minFilter = f->first, spec.options.magFilter = f->second;
+  }
+  if (const toml::node* v = t->get("wrap")) {
+    auto w = parseTextureWrap(r.string(*v, "wrap"));
+    if (!w) r.fail(*v, "wrap '" + r.string(*v, "wrap") + "' is not one of: " + kTextureWrapNames);
+    spec.options.wrap = *w;
+  }
+  if (const toml::node* v = t->get("srgb")) spec.options.srgb = r.boolean(*v, "srgb");
+  if (const toml::node* v = t->get("border")) spec.options.borderColor = r.colour(*v, "border");
+  return spec;
+}
+
+std::vector<TextureSpec> readTextures(const Reader& r, const toml::node& n, const std::string& where) {
+  const toml::table* t = n.as_table();
+  if (!t) r.fail(n, std::string(where) + " must be a table of sampler = \"image.png\" lines");
+  std::vector<TextureSpec> out;
+  for (auto&& [key, value] : *t) out.push_back(readTexture(r, std::string(key.str()), value, where));
   return out;
 }
 
@@ -292,8 +336,8 @@ void readObjectPlacement(const Reader& r, const toml::table& t, SceneObject& o) 
 
 SceneObject readObject(const Reader& r, const toml::table& t, size_t index) {
   r.checkKeys(t, {"name", "mesh", "detail", "fit", "vertex", "fragment", "color", "shininess", "translate", "rotate",
-                  "scale", "viewport", "label", "uniforms", "depth_test", "depth_func", "depth_write", "cull",
-                  "front_face", "blend"},
+                  "scale", "viewport", "label", "uniforms", "textures", "depth_test", "depth_func", "depth_write",
+                  "cull", "front_face", "blend"},
               "[[objects]]");
   SceneObject o;
   o.file = r.path();
@@ -314,6 +358,7 @@ SceneObject readObject(const Reader& r, const toml::table& t, size_t index) {
   if (const toml::node* n = t.get("shininess")) o.shininess = r.positive(*n, "shininess");
   if (const toml::node* n = t.get("label")) o.label = r.string(*n, "label");
   if (const toml::node* n = t.get("uniforms")) o.uniforms = readUniforms(r, *n, "[objects.uniforms]");
+  if (const toml::node* n = t.get("textures")) o.textures = readTextures(r, *n, "[objects.textures]");
   readObjectPlacement(r, t, o);
   readObjectState(r, t, o);
   return o;
@@ -321,7 +366,7 @@ SceneObject readObject(const Reader& r, const toml::table& t, size_t index) {
 
 
 void readTop(const Reader& r, const toml::table& root, Scene& scene) {
-  r.checkKeys(root, {"output", "camera", "lights", "ambient", "time", "frame", "mouse", "uniforms", "objects"},
+  r.checkKeys(root, {"output", "camera", "lights", "ambient", "time", "frame", "mouse", "uniforms", "textures", "objects"},
               "the scene file");
   if (const toml::table* t = root["output"].as_table()) readOutput(r, *t, scene);
   else if (const toml::node* n = root.get("output")) r.fail(*n, "output must be a table: [output]");
@@ -341,6 +386,7 @@ void readTop(const Reader& r, const toml::table& root, Scene& scene) {
     scene.mouse = glm::vec2(v[0], v[1]);
   }
   if (const toml::node* n = root.get("uniforms")) scene.uniforms = readUniforms(r, *n, "[uniforms]");
+  if (const toml::node* n = root.get("textures")) scene.textures = readTextures(r, *n, "[textures]");
 }
 
 }  // namespace

@@ -31,6 +31,7 @@ struct SceneRenderer::Prepared {
   Mesh mesh;
   std::unique_ptr<StageUniforms> vertexUniforms, fragmentUniforms;
   DrawCall call;
+  std::set<std::string> boundSamplers;  // display names with a texture
   std::unique_ptr<ShaderProgram> wireProgram;
 };
 
@@ -222,19 +223,54 @@ bool SceneRenderer::prepare(std::vector<fe::Diagnostic>& diagnostics) {
     }
   }
   for (const UniformSetting& s : options_.overrides) applyEverywhere(s);
+  ok = bindTextures(diagnostics) && ok;
   for (auto& p : objects_) {
     std::set<std::string> reported;
     std::vector<fe::Diagnostic> warnings;
     if (options_.warnUnfed) p->vertexUniforms->reportUnfed(warnings, reported);
     if (options_.warnUnfed) p->fragmentUniforms->reportUnfed(warnings, reported);
-    p->vertexUniforms->reportSamplers(warnings, reported);
-    p->fragmentUniforms->reportSamplers(warnings, reported);
+    p->vertexUniforms->reportSamplers(warnings, reported, p->boundSamplers);
+    p->fragmentUniforms->reportSamplers(warnings, reported, p->boundSamplers);
     mapDiagnosticsToStudent(p->fragment, warnings);
     diagnostics.insert(diagnostics.end(), warnings.begin(), warnings.end());
     p->call.vertexUniforms = p->vertexUniforms->bindings();
     p->call.fragmentUniforms = p->fragmentUniforms->bindings();
   }
   return ok;
+}
+
+// Textures by sampler name: the scene's, then the object's, then the command line's (the
+// last spec naming a sampler wins). A non-positional spec that no object declares is an error,
+// as an undeclared --set is.
+bool SceneRenderer::bindTextures(std::vector<fe::Diagnostic>& diagnostics) {
+  textures_ = std::make_unique<TextureBinder>();
+  const size_t before = diagnostics.size();
+  std::vector<const fe::CompiledShader*> everyStage;
+  for (auto& p : objects_) {
+    std::vector<TextureSpec> specs = scene_.textures;
+    specs.insert(specs.end(), p->object->textures.begin(), p->object->textures.end());
+    specs.insert(specs.end(), options_.textures.begin(), options_.textures.end());
+    p->call.vertexImages = textures_->bind(p->program->vertexShader, specs, diagnostics, p->boundSamplers);
+    p->call.fragmentImages = textures_->bind(p->program->fragmentShader, specs, diagnostics, p->boundSamplers);
+    everyStage.insert(everyStage.end(), {&p->program->vertexShader, &p->program->fragmentShader});
+  }
+  auto declared = [&](const TextureSpec& spec) {
+    uint32_t element = 0;
+    for (const fe::CompiledShader* stage : everyStage)
+      for (const fe::SamplerBinding& s : stage->reflection.samplers)
+        if (specNamesSampler(spec.sampler, s, &element)) return true;
+    return false;
+  };
+  auto check = [&](const std::vector<TextureSpec>& specs) {
+    for (const TextureSpec& spec : specs)
+      if (!spec.positional && !declared(spec)) diagnostics.push_back(undeclaredSamplerError(spec, everyStage));
+  };
+  check(scene_.textures);
+  for (auto& p : objects_) check(p->object->textures);
+  check(options_.textures);
+  for (size_t i = before; i < diagnostics.size(); ++i)
+    if (diagnostics[i].severity == fe::Severity::Error) return false;
+  return true;
 }
 
 namespace {

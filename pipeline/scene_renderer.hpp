@@ -1,6 +1,7 @@
 // Draws a Scene: compiles and links each object's shaders (Shadertoy wrapping and a generated
 // vertex shader for full-screen objects), builds its mesh, binds attributes, fills each stage's
-// uniform blocks (built-in values, then the scene's, then --set), and runs the draws in order
+// uniform blocks (built-in values, then the scene's, then --set), binds textures to samplers
+// by name, and runs the draws in order
 // into one framebuffer, with the teaching views on request.
 #pragma once
 #include <memory>
@@ -14,6 +15,7 @@
 #include "pipeline/program.hpp"
 #include "pipeline/renderer.hpp"
 #include "pipeline/scene.hpp"
+#include "pipeline/texture_binder.hpp"
 
 namespace pipette::pipeline {
 
@@ -24,6 +26,7 @@ struct SceneRenderOptions {
   bool wireframe = false;                // also draw the edges over a copy of the image
   bool overdraw = false;                 // count shaded fragments per pixel
   bool warnUnfed = true;                 // warn about declared uniforms nothing feeds
+  std::vector<TextureSpec> textures;     // --texture and positional images: every object, last
 };
 
 struct SceneImages {
@@ -51,11 +54,13 @@ class SceneRenderer {
  private:
   struct Prepared;
   bool prepareObject(const SceneObject& object, std::vector<frontend::Diagnostic>& diagnostics);
+  bool bindTextures(std::vector<frontend::Diagnostic>& diagnostics);
   bool drawWireframe(SceneImages& out, Renderer& renderer, std::string& error);
 
   Scene scene_;
   SceneRenderOptions options_;
   std::vector<std::unique_ptr<Prepared>> objects_;
+  std::unique_ptr<TextureBinder> textures_;  // owns the textures the draws sample
 };
 
 // The mesh an object names (shape, or an OBJ file); throws MeshError for a bad OBJ.

@@ -124,12 +124,20 @@ void StageUniforms::reportUnfed(std::vector<fe::Diagnostic>& diagnostics, std::s
     }
 }
 
-void StageUniforms::reportSamplers(std::vector<fe::Diagnostic>& diagnostics, std::set<std::string>& reported) const {
+void StageUniforms::reportSamplers(std::vector<fe::Diagnostic>& diagnostics, std::set<std::string>& reported,
+                                   const std::set<std::string>& bound) const {
   for (const fe::SamplerBinding& s : shader_->reflection.samplers) {
-    if (!s.used || !reported.insert(s.displayName).second) continue;
+    if (!s.used) continue;
+    std::vector<std::string> unbound;
+    for (int i = 0; i < std::max(1, s.arraySize); ++i) {
+      std::string name = s.arraySize ? s.displayName + "[" + std::to_string(i) + "]" : s.displayName;
+      if (!bound.count(name) && reported.insert(name).second) unbound.push_back(name);
+    }
+    if (unbound.empty()) continue;
+    std::string which = unbound.size() == 1 ? "'" + unbound[0] + "'" : "'" + s.displayName + "' (" + std::to_string(unbound.size()) + " elements)";
     diagnostics.push_back(declarationWarning(
-        s.displayName, "sampler '" + s.displayName + "' (" + s.typeName +
-                           ") has no texture: pipette render does not load textures yet, so every lookup reads 0"));
+        s.displayName, "sampler " + which + " (" + s.typeName + ") has no texture, so every lookup reads (0, 0, 0, 1); bind one with --texture " +
+                           unbound[0] + "=FILE.png (or checkerboard), an image after the shaders (u_tex0, iChannel0, ...), or [textures] in a scene file"));
   }
 }
 

@@ -32,9 +32,10 @@ class StageUniforms {
   // A warning for each declared uniform neither fed nor set, skipping names in `reported`
   // (a uniform declared in both stages is reported once) and adding the ones it reports.
   void reportUnfed(std::vector<frontend::Diagnostic>& diagnostics, std::set<std::string>& reported) const;
-  // A warning for each sampler the code uses: pipette render binds no textures yet, so
-  // every lookup reads 0.
-  void reportSamplers(std::vector<frontend::Diagnostic>& diagnostics, std::set<std::string>& reported) const;
+  // A warning for each sampler the code uses that has no texture (display names, array
+  // elements as "tex[1]", in `bound`): every lookup then reads (0, 0, 0, 1).
+  void reportSamplers(std::vector<frontend::Diagnostic>& diagnostics, std::set<std::string>& reported,
+                      const std::set<std::string>& bound) const;
 
  private:
   struct Block {

@@ -1,12 +1,15 @@
 // `pipette render`: the built-in demo (no files), a vertex + fragment pair on a mesh, a
-// fragment-only shader (Shadertoy or Book of Shaders) on a full-screen quad, or a scene file;
-// writes the image and any teaching views asked for. Diagnostics go to stderr, the names of
+// fragment-only shader (Shadertoy or Book of Shaders) on a full-screen quad, or a scene file,
+// with textures bound to samplers by name or by position; writes the image and any teaching
+// views asked for. Diagnostics go to stderr, the names of
 // the files written to stdout; exit 1 on any error, 2 on a bad command line.
+#include <cctype>
 #include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "frontend/shader_source.hpp"
@@ -31,12 +34,20 @@ constexpr const char* kUsage =
     "       pipette render VERT FRAG [--mesh M]         a shader pair on a mesh\n"
     "       pipette render FRAG                         a fragment-only shader (Shadertoy or Book of Shaders)\n"
     "       pipette render SCENE.toml                   a scene file (docs/scene-format.md)\n"
+    "       ... IMAGE.png|.jpg ...                      images after the shaders bind u_tex0, u_tex1, ...\n"
+    "                                                   (and iChannel0..3 for Shadertoy); a FILE.obj is the mesh\n"
     "options:\n"
     "  -o, --output FILE        the image to write (default pipette-demo.png for the demo, else\n"
     "                           pipette-render.png); an existing file is replaced\n"
     "  --mesh M                 sphere (default), cube, torus, plane, or FILE.obj\n"
     "  --size WxH               image size in pixels (default 800x600; the demo 1200x400)\n"
     "  --set NAME=V[,V...]      set a uniform (repeatable; matrices column by column; true/false)\n"
+    "  --texture NAME=IMAGE[,OPTION...]\n"
+    "                           bind a PNG/JPEG (or checkerboard, rgbw, uv) to sampler NAME (repeatable;\n"
+    "                           NAME[i] for an array element); options: a filter, a wrap mode, srgb,\n"
+    "                           border=R:G:B:A. Cube maps are strips of six faces +X -X +Y -Y +Z -Z\n"
+    "  --filter F               default filter: nearest, linear, trilinear (default), or a GL name\n"
+    "  --wrap W                 default wrap: repeat (default), mirrored_repeat, clamp_to_edge, clamp_to_border\n"
     "  --time SECONDS           the time uniforms (uTime, u_time, iTime; default 0)\n"
     "  --mouse X,Y              the mouse uniforms, in pixels from the bottom-left\n"
     "  --threads N              shading threads (default: all cores; the image is the same)\n"
@@ -51,6 +62,8 @@ struct RenderArgs {
   std::string output, depthPath, wireframePath, overdrawPath, meshName;
   std::optional<std::pair<uint32_t, uint32_t>> size;
   std::vector<pl::UniformSetting> sets;
+  std::vector<std::string> textureArgs, images;  // --texture values; positional images
+  std::optional<std::string> filter, wrap;
   std::optional<float> time;
   std::optional<glm::vec2> mouse;
   unsigned threads = 0;
@@ -121,6 +134,9 @@ bool parseValueOption(const std::string& name, const std::string& value, RenderA
   else if (name == "--dump-wireframe") a.wireframePath = value;
   else if (name == "--dump-overdraw") a.overdrawPath = value;
   else if (name == "--set") return a.sets.emplace_back(), parseSet(value, a.sets.back());
+  else if (name == "--texture") a.textureArgs.push_back(value);
+  else if (name == "--filter") a.filter = value;
+  else if (name == "--wrap") a.wrap = value;
   else if (name == "--time") {
     if (!parseNumber(value, n)) return usageError("--time takes seconds, like --time 1.5");
     a.time = float(n);
@@ -132,9 +148,15 @@ bool parseValueOption(const std::string& name, const std::string& value, RenderA
   return true;
 }
 
+bool isImageFile(const std::string& path) {
+  std::string lower = path;
+  for (char& c : lower) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return lower.ends_with(".png") || lower.ends_with(".jpg") || lower.ends_with(".jpeg");
+}
+
 bool parseArgs(const Args& args, RenderArgs& a) {
   static const char* kValued[] = {"-o", "--output", "--mesh", "--size", "--set", "--time", "--mouse", "--threads",
-                                  "--dump-depth", "--dump-wireframe", "--dump-overdraw"};
+                                  "--dump-depth", "--dump-wireframe", "--dump-overdraw", "--texture", "--filter", "--wrap"};
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
     if (arg == "--help" || arg == "-h") a.help = true;
@@ -149,11 +171,74 @@ bool parseArgs(const Args& args, RenderArgs& a) {
       else if (i + 1 < args.size()) value = args[++i];
       else return usageError(name + " needs a value");
       if (!parseValueOption(name, value, a)) return false;
+    } else if (isImageFile(arg)) {
+      a.images.push_back(arg);
+    } else if (arg.ends_with(".obj") || arg.ends_with(".OBJ")) {  // glslViewer: the model is positional
+      if (!a.meshName.empty()) return usageError("give one mesh (--mesh or a FILE.obj), not two");
+      a.meshName = arg;
     } else {
       a.files.push_back(arg);
     }
   }
   if (a.files.size() > 2) return usageError("give at most two shader files (vertex, then fragment), or one scene file");
+  return true;
+}
+
+// One --texture option word: a filter, a wrap mode, srgb, or border=R:G:B:A.
+bool applyTextureOption(const std::string& word, pl::TextureOptions& o, const std::string& argument) {
+  if (auto f = pl::parseTextureFilter(word)) {
+    o.minFilter = f->first, o.magFilter = f->second;
+  } else if (auto w = pl::parseTextureWrap(word)) {
+    o.wrap = *w;
+  } else if (word == "srgb") {
+    o.srgb = true;
+  } else if (word.starts_with("border=")) {
+    std::string rest = word.substr(7);
+    for (int c = 0; c < 4; ++c) {
+      size_t colon = rest.find(':');
+      double v = 0;
+      if (!parseNumber(rest.substr(0, colon), v) || (c < 3 && colon == std::string::npos))
+        return usageError(argument + ": border takes R:G:B:A, like border=1:0:0:1");
+      o.borderColor[c] = float(v);
+      rest = colon == std::string::npos ? "" : rest.substr(colon + 1);
+    }
+  } else {
+    return usageError(argument + ": '" + word + "' is not a filter (" + pl::kTextureFilterNames + "), a wrap mode (" +
+                      pl::kTextureWrapNames + "), srgb or border=R:G:B:A");
+  }
+  return true;
+}
+
+// --texture NAME=IMAGE[,OPTION...] and the positional images (u_tex0.., iChannel0..3), with
+// the --filter and --wrap defaults applied first.
+bool buildTextureSpecs(const RenderArgs& a, std::vector<pl::TextureSpec>& out) {
+  pl::TextureOptions defaults;
+  if (a.filter && !pl::parseTextureFilter(*a.filter)) return usageError("--filter takes one of: " + std::string(pl::kTextureFilterNames));
+  if (a.filter) std::tie(defaults.minFilter, defaults.magFilter) = *pl::parseTextureFilter(*a.filter);
+  if (a.wrap && !pl::parseTextureWrap(*a.wrap)) return usageError("--wrap takes one of: " + std::string(pl::kTextureWrapNames));
+  if (a.wrap) defaults.wrap = *pl::parseTextureWrap(*a.wrap);
+  for (size_t i = 0; i < a.images.size(); ++i)
+    for (std::string name : {"u_tex" + std::to_string(i), i < 4 ? "iChannel" + std::to_string(i) : std::string()}) {
+      if (name.empty()) continue;
+      pl::TextureSpec spec{name, a.images[i], defaults, true, "", 0, 0, a.images[i]};
+      out.push_back(spec);
+    }
+  for (const std::string& text : a.textureArgs) {
+    const std::string argument = "--texture " + text;
+    size_t eq = text.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+      return usageError("--texture takes NAME=IMAGE[,OPTION...], like --texture uTex=brick.png,nearest (got '" + text + "')");
+    pl::TextureSpec spec{text.substr(0, eq), "", defaults, false, "", 0, 0, argument};
+    std::string rest = text.substr(eq + 1);
+    size_t comma = rest.find(',');
+    spec.source = rest.substr(0, comma);
+    while (comma != std::string::npos) {
+      rest = rest.substr(comma + 1);
+      comma = rest.find(',');
+      if (!applyTextureOption(rest.substr(0, comma), spec.options, argument)) return false;
+    }
+    out.push_back(spec);
+  }
   return true;
 }
 
@@ -251,6 +336,7 @@ int runRender(const Args& args) {
   options.threads = a.threads;
   options.optimize = a.optimize;
   options.overrides = a.sets;
+  if (!buildTextureSpecs(a, options.textures)) return 2;
   options.wireframe = !a.wireframePath.empty();
   options.overdraw = !a.overdrawPath.empty();
   pl::SceneRenderer renderer(std::move(*scene), options);
