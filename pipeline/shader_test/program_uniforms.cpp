@@ -61,9 +61,14 @@ bool parseNumbers(const std::vector<std::string>& words, const UniformType& type
 
 }  // namespace
 
-ProgramUniforms::ProgramUniforms(const pipeline::ShaderProgram& program)
-    : program_(program),
-      data_{frontend::UniformData(program.vertexShader.reflection), frontend::UniformData(program.fragmentShader.reflection)} {}
+ProgramUniforms::ProgramUniforms(const pipeline::ShaderProgram& program) : program_(program) {
+  const frontend::Reflection* stages[2] = {&program.vertexShader.reflection, &program.fragmentShader.reflection};
+  for (size_t s = 0; s < 2; ++s) {
+    data_[s].emplace_back(*stages[s]);
+    for (const frontend::UniformBlock& b : stages[s]->blocks)
+      if (!b.defaultBlock && !b.storageBuffer) data_[s].emplace_back(*stages[s], b.name);
+  }
+}
 
 bool ProgramUniforms::isSampler(const std::string& name) const {
   std::string base = name.substr(0, name.find('['));
@@ -85,7 +90,8 @@ std::optional<std::string> ProgramUniforms::set(const TestCommand& c) {
     return std::nullopt;
   }
   bool found = false;
-  for (frontend::UniformData& d : data_) {
+  for (std::vector<frontend::UniformData>& stage : data_)
+    for (frontend::UniformData& d : stage) {
     if (!d.has(c.name)) continue;
     found = true;
     // A type that does not match the declaration is GL_INVALID_OPERATION: glUniform does
@@ -93,15 +99,16 @@ std::optional<std::string> ProgramUniforms::set(const TestCommand& c) {
     if (type->kind == ValueKind::Float) d.set(c.name, std::span<const float>(floats));
     else if (type->kind == ValueKind::Int) d.set(c.name, std::span<const int32_t>(ints));
     else d.set(c.name, std::span<const uint32_t>(reinterpret_cast<const uint32_t*>(ints.data()), ints.size()));
-  }
+    }
   if (!found) return "cannot get location of uniform \"" + c.name + "\"";
   return std::nullopt;
 }
 
 std::vector<pipeline::UniformBinding> ProgramUniforms::bindings(int stage) const {
-  const frontend::UniformData& d = data_[size_t(stage)];
-  if (d.bytes().empty()) return {};
-  return {pipeline::UniformBinding{uint32_t(d.set()), uint32_t(d.binding()), d.bytes()}};
+  std::vector<pipeline::UniformBinding> out;
+  for (const frontend::UniformData& d : data_[size_t(stage)])
+    if (!d.bytes().empty()) out.push_back({uint32_t(d.set()), uint32_t(d.binding()), d.bytes()});
+  return out;
 }
 
 int ProgramUniforms::samplerUnit(const std::string& name) const {

@@ -1,5 +1,5 @@
-// The default uniform blocks of both stages of a linked program, set by `uniform TYPE NAME
-// VALUES` as glUniform would (one element; `name[i]` for array elements; bools from ints or
+// The uniform blocks of both stages of a linked program (the default block and uniform
+// buffer blocks), set by `uniform TYPE NAME VALUES` as glUniform would (one element; `name[i]` for array elements; bools from ints or
 // floats), and sampler uniforms as texture units (`uniform int tex 1`).
 #pragma once
 #include <array>
@@ -22,8 +22,8 @@ class ProgramUniforms {
   // nullopt when set; else the failure message ("cannot get location of uniform ...").
   std::optional<std::string> set(const TestCommand& command);
 
-  // 0 = vertex, 1 = fragment.
-  frontend::UniformData& block(int stage) { return data_[size_t(stage)]; }
+  // 0 = vertex, 1 = fragment: the default block (legacy uniforms live there).
+  frontend::UniformData& block(int stage) { return data_[size_t(stage)].front(); }
   std::vector<pipeline::UniformBinding> bindings(int stage) const;
   // The texture unit a sampler (or sampler array element "s[2]") was set to; 0 by default.
   int samplerUnit(const std::string& name) const;
@@ -32,7 +32,7 @@ class ProgramUniforms {
   bool isSampler(const std::string& name) const;
 
   const pipeline::ShaderProgram& program_;
-  std::array<frontend::UniformData, 2> data_;
+  std::array<std::vector<frontend::UniformData>, 2> data_;  // per stage: default block first
   std::map<std::string, int> samplerUnits_;
 };
 

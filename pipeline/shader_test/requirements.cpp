@@ -103,6 +103,10 @@ std::optional<double> pipetteLimit(const std::string& name) {
 std::optional<std::string> unmetRequirement(const ShaderTestFile& file) {
   for (const Requirement& r : file.requirements)
     if (auto reason = checkOne(r)) return reason;
+  for (const UnsupportedSection& s : file.unsupportedSections)
+    return "line " + std::to_string(s.line) + ": [" + s.name +
+           "]: Pipette runs GLSL vertex and fragment shaders only (no geometry, tessellation or compute "
+           "stages, ARB assembly programs, SPIR-V or shader files)";
   return std::nullopt;
 }
 

@@ -26,7 +26,7 @@ std::optional<Requirement> parseRequirement(const std::string& line, int number)
     std::string next;
     in >> next;
     bool es = next == "ES";
-    if (es) in >> r.comparison;
+    if (es || next == "COMPAT" || next == "CORE") in >> r.comparison;  // GL CORE >= 3.1
     else r.comparison = next;
     in >> r.value;
     r.kind = first == "GLSL" ? (es ? Requirement::Kind::GlslEsVersion : Requirement::Kind::GlslVersion)
@@ -125,19 +125,19 @@ ParseResult parseShaderTest(const std::string& path, const std::string& text) {
       if (name == "require") section = Section::Require;
       else if (name == "test") { section = Section::Test; file.testSectionLine = number; }
       else if (name == "vertex data") { section = Section::VertexData; file.vertexData = VertexData{}; file.vertexData->line = number; headerSeen = false; }
-      else if (name.find("shader") != std::string::npos) {
+      else if (name == "vertex shader" || name == "fragment shader" || name == "vertex shader passthrough") {
         section = Section::Shader;
         ShaderSection s;
         s.kind = name;
         s.firstLine = number + 1;
-        if (name.rfind("vertex shader", 0) == 0) s.stage = ShaderSection::Stage::Vertex;
-        else if (name.rfind("fragment shader", 0) == 0) s.stage = ShaderSection::Stage::Fragment;
+        s.stage = name == "fragment shader" ? ShaderSection::Stage::Fragment : ShaderSection::Stage::Vertex;
         s.passthrough = name == "vertex shader passthrough";
-        if (name.find(" file") != std::string::npos || name.find("spirv") != std::string::npos ||
-            name.find("binary") != std::string::npos)
-          return fail(number, "section [" + name + "] is not supported");
         file.shaders.push_back(s);
         shader = &file.shaders.back();
+      } else if (name.find("shader") != std::string::npos || name.find("program") != std::string::npos ||
+                 name == "geometry layout") {
+        section = Section::Ignored;  // stages and formats Pipette does not run: the file is skipped
+        file.unsupportedSections.push_back({name, number});
       } else {
         return fail(number, "unknown section [" + name + "]");
       }
@@ -180,7 +180,10 @@ ParseResult parseShaderTest(const std::string& path, const std::string& text) {
         std::string content = trim(line.substr(0, line.find('#')));
         if (content.empty()) break;
         TestCommand c;
-        if (auto e = parseTestCommand(line, number, &c)) return fail(number, *e);
+        if (auto e = parseTestCommand(line, number, &c)) {
+          result.file = file;  // what came before, so unmet requirements can still skip the file
+          return fail(number, *e);
+        }
         file.commands.push_back(c);
         break;
       }

@@ -44,8 +44,16 @@ struct VertexData {
   int line = 0;
 };
 
+// A section Pipette cannot run ([geometry shader], [compute shader], [vertex program],
+// [vertex shader file], ...): the file is skipped, naming it.
+struct UnsupportedSection {
+  std::string name;
+  int line = 0;
+};
+
 struct ShaderTestFile {
   std::string path;
+  std::vector<UnsupportedSection> unsupportedSections;
   std::vector<Requirement> requirements;
   std::vector<ShaderSection> shaders;
   std::optional<VertexData> vertexData;
@@ -65,6 +73,7 @@ struct ParseError {
 };
 
 struct ParseResult {
+  // With an error in [test], the file as parsed up to it (requirements and shaders).
   std::optional<ShaderTestFile> file;
   std::optional<ParseError> error;
 };

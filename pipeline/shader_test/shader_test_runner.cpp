@@ -61,7 +61,11 @@ TestResult runShaderTestText(const std::string& path, const std::string& text, c
   result.path = path;
   try {
     ParseResult parsed = parseShaderTest(path, text);
-    if (parsed.error) {
+    std::optional<std::string> skip = parsed.file ? unmetRequirement(*parsed.file) : std::nullopt;
+    if (parsed.error && skip) {  // a command for a feature the file requires anyway
+      result.status = TestStatus::Skip;
+      result.message = *skip;
+    } else if (parsed.error) {
       result.status = TestStatus::Error;
       result.message = parsed.error->format();
     } else {

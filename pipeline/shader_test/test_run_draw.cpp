@@ -69,6 +69,8 @@ TestRun::Outcome TestRun::drawArrays(const TestCommand& c) {
   for (const ModeName& m : kModes)
     if (c.mode == m.name) mode = &m;
   if (!mode) return stopped_ = true, "unknown drawing mode \"" + c.mode + "\"";
+  if (c.instanced && c.numbers.size() > 2 && c.numbers[2] != 1)
+    return stopped_ = true, std::string("instanced drawing: Pipette's renderer draws one instance (gl_InstanceID 0)");
   // Without [vertex data] no array is enabled: the shader works from gl_VertexID.
   static const VertexData kNoData;
   const VertexData& data = file_.vertexData ? *file_.vertexData : kNoData;
