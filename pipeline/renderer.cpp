@@ -62,6 +62,7 @@ std::vector<VertexAttribute> fetchAttributes(const DrawCall& call, const interp:
     a.components = s.components;
     if (s.integer) a.words.assign(s.ints.begin(), s.ints.end());
     else a = VertexAttribute::fromFloats(location, s.components, s.floats);
+    a.divisor = s.divisor;
     out.push_back(std::move(a));
   }
   return out;
@@ -233,6 +234,7 @@ DrawResult Renderer::draw(const DrawCall& call, Framebuffer& framebuffer) {
     result.error = "draw call without a linked program";
     return result;
   }
+  if (call.instanceCount == 0) return result;  // GL draws nothing
   const ShaderProgram& program = *call.program;
   Scratch& s = *scratch_;
   // Vertex stage: shade every vertex the draw can reference, once.
@@ -249,12 +251,16 @@ DrawResult Renderer::draw(const DrawCall& call, Framebuffer& framebuffer) {
     s.vertexIds.assign(call.indices.begin(), call.indices.begin() + n);
     for (uint32_t i : s.vertexIds) shadeCount = std::max(shadeCount, i + 1);
   }
-  interp::RunResult vr = vertexStage.run(fetchAttributes(call, *program.vertex), shadeCount, s.records);
+  // Instances: vertex v of instance i is record i * shadeCount + v.
+  const uint32_t instances = call.instanceCount;
+  interp::RunResult vr = vertexStage.run(fetchAttributes(call, *program.vertex), shadeCount, s.records, instances);
   if (!vr.ok) {
     result.ok = false;
     result.error = describeFailure(*program.vertex, vr, "vertex");
     return result;
   }
+  const uint32_t baseCount = shadeCount;
+  shadeCount *= instances;  // every record from here on
   result.stats.verticesShaded = shadeCount;
   // Legacy user clip planes read gl_ClipVertex into clip distances (clip_vertex.hpp).
   VertexOutputLayout layout = vertexStage.layout();
@@ -262,8 +268,14 @@ DrawResult Renderer::draw(const DrawCall& call, Framebuffer& framebuffer) {
                   shadeCount, layout, s.records);
   clampVertexColors(layout, shadeCount, s.records);  // GL_CLAMP_VERTEX_COLOR (vertex_color_clamp.hpp)
   // Primitive assembly, clipping, set-up.
+  // Primitive assembly restarts with each instance (a strip does not join the next one).
   s.primitives.clear();
   assemblePrimitives(call.state.topology, call.state.raster.provokingVertex, s.vertexIds, s.primitives);
+  for (uint32_t i = 1; i < instances; ++i) {
+    std::vector<uint32_t> ids(s.vertexIds);
+    for (uint32_t& id : ids) id += i * baseCount;
+    assemblePrimitives(call.state.topology, call.state.raster.provokingVertex, ids, s.primitives);
+  }
   result.stats.primitivesAssembled = s.primitives.size();
   SetupContext setup{call, layout,
                      makeScissor(framebuffer.width(), framebuffer.height(), call.state.viewport)};

@@ -25,6 +25,7 @@ struct AttributeStream {
   int32_t location = -1;
   uint32_t components = 4;
   bool integer = false;             // values are int bits (ivec inputs); else floats
+  uint32_t divisor = 0;             // instanced: element instance / divisor (glVertexAttribDivisor)
   std::vector<float> floats;        // vertexCount * components
   std::vector<int32_t> ints;        // when integer
 };
@@ -46,7 +47,7 @@ struct DrawCall {
   std::vector<uint32_t> indices;  // empty: vertices firstVertex .. firstVertex+vertexCount-1
   uint32_t firstVertex = 0;
   uint32_t vertexCount = 0;       // vertices (non-indexed) or indices used (indexed; 0 = all)
-  uint32_t instanceCount = 1;
+  uint32_t instanceCount = 1;     // each instance runs the vertex stage with its gl_InstanceID
   DrawState state;
   std::vector<UniformBinding> vertexUniforms, fragmentUniforms;
   std::vector<ImageBinding> vertexImages, fragmentImages;

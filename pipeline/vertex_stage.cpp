@@ -10,7 +10,7 @@ namespace {
 
 // SPIR-V BuiltIn numbers the vertex stage reads or writes.
 constexpr int32_t kBuiltInPosition = 0, kBuiltInPointSize = 1, kBuiltInClipDistance = 3;
-constexpr int32_t kBuiltInVertexId = 5, kBuiltInVertexIndex = 42;
+constexpr int32_t kBuiltInVertexId = 5, kBuiltInInstanceId = 6, kBuiltInVertexIndex = 42, kBuiltInInstanceIndex = 43;
 
 uint32_t floatBits(float f) {
   uint32_t u;
@@ -53,15 +53,17 @@ VertexStage::VertexStage(std::shared_ptr<const interp::Module> module) : module_
   layout_.clip.varyingCount = offset - layout_.clip.varyingOffset();
 }
 
-void VertexStage::fillInputs(const std::vector<VertexAttribute>& attributes, uint32_t first, uint32_t count) {
+void VertexStage::fillInputs(const std::vector<VertexAttribute>& attributes, uint32_t first, uint32_t count,
+                             uint32_t instance) {
   using interp::kLanes;
   for (const interp::InterfaceVariable& in : module_->inputs) {
     uint32_t* dst = batch_.words(in.memoryOffset);
     if (in.builtIn >= 0) {
-      // gl_VertexIndex / gl_VertexID count from 0; other built-ins (gl_InstanceIndex: one
-      // instance) are 0.
+      // gl_VertexIndex / gl_VertexID count from 0 (GL: the index the draw fetched);
+      // gl_InstanceIndex / gl_InstanceID is the instance (no base instance); others are 0.
       bool isIndex = in.builtIn == kBuiltInVertexIndex || in.builtIn == kBuiltInVertexId;
-      for (uint32_t l = 0; l < kLanes; ++l) dst[l] = isIndex ? first + std::min(l, count - 1) : 0u;
+      bool isInstance = in.builtIn == kBuiltInInstanceIndex || in.builtIn == kBuiltInInstanceId;
+      for (uint32_t l = 0; l < kLanes; ++l) dst[l] = isIndex ? first + std::min(l, count - 1) : isInstance ? instance : 0u;
       continue;
     }
     for (const interp::InterfaceVariable::Slot& s : in.slots) {
@@ -72,8 +74,9 @@ void VertexStage::fillInputs(const std::vector<VertexAttribute>& attributes, uin
         uint32_t fallback = (c == 3 && in.scalar == interp::ScalarKind::Float) ? floatBits(1.0f) : (c == 3 ? 1u : 0u);
         uint32_t* comp = dst + (s.firstWord + c) * kLanes;
         for (uint32_t l = 0; l < kLanes; ++l) {
-          // Lanes past `count` repeat the last vertex: they run but are never read.
-          size_t vtx = first + std::min(l, count - 1);
+          // Lanes past `count` repeat the last vertex: they run but are never read. Instanced
+          // attributes read element instance / divisor instead of the vertex's.
+          size_t vtx = a && a->divisor ? instance / a->divisor : first + std::min(l, count - 1);
           bool have = a && c < a->components && (vtx + 1) * a->components <= a->words.size();
           comp[l] = have ? a->words[vtx * a->components + c] : fallback;
         }
@@ -82,13 +85,13 @@ void VertexStage::fillInputs(const std::vector<VertexAttribute>& attributes, uin
   }
 }
 
-void VertexStage::readOutputs(uint32_t first, uint32_t count, std::vector<float>& records) const {
+void VertexStage::readOutputs(uint32_t first, uint32_t count, size_t recordBase, std::vector<float>& records) const {
   using interp::kLanes;
   const uint32_t stride = layout_.clip.stride();
   auto copy = [&](const interp::InterfaceVariable* v, uint32_t firstWord, uint32_t words, uint32_t offset) {
     const float* src = batch_.floats(v->memoryOffset + firstWord * kLanes);
     for (uint32_t l = 0; l < count; ++l)
-      for (uint32_t c = 0; c < words; ++c) records[size_t(first + l) * stride + offset + c] = src[c * kLanes + l];
+      for (uint32_t c = 0; c < words; ++c) records[(recordBase + first + l) * stride + offset + c] = src[c * kLanes + l];
   };
   if (position_) copy(position_, 0, 4, 0);
   if (clipDistance_) copy(clipDistance_, 0, layout_.clip.clipDistanceCount, 4);
@@ -99,19 +102,20 @@ void VertexStage::readOutputs(uint32_t first, uint32_t count, std::vector<float>
 }
 
 interp::RunResult VertexStage::run(const std::vector<VertexAttribute>& attributes, uint32_t vertexCount,
-                                   std::vector<float>& records) {
+                                   std::vector<float>& records, uint32_t instanceCount) {
   using interp::kLanes;
   // A vertex whose shader never writes gl_Position is at the clip-space origin, w = 0: the
   // clipper's w guard then drops it.
-  records.assign(size_t(vertexCount) * layout_.clip.stride(), 0.0f);
-  for (uint32_t first = 0; first < vertexCount; first += uint32_t(kLanes)) {
-    uint32_t count = std::min(uint32_t(kLanes), vertexCount - first);
-    fillInputs(attributes, first, count);
-    interp::LaneMask lanes = count == kLanes ? interp::kAllLanes : (1u << count) - 1u;
-    interp::RunResult r = batch_.run(lanes);
-    if (!r.ok) return r;
-    readOutputs(first, count, records);
-  }
+  records.assign(size_t(vertexCount) * instanceCount * layout_.clip.stride(), 0.0f);
+  for (uint32_t instance = 0; instance < instanceCount; ++instance)
+    for (uint32_t first = 0; first < vertexCount; first += uint32_t(kLanes)) {
+      uint32_t count = std::min(uint32_t(kLanes), vertexCount - first);
+      fillInputs(attributes, first, count, instance);
+      interp::LaneMask lanes = count == kLanes ? interp::kAllLanes : (1u << count) - 1u;
+      interp::RunResult r = batch_.run(lanes);
+      if (!r.ok) return r;
+      readOutputs(first, count, size_t(instance) * vertexCount, records);
+    }
   return {};
 }
 

@@ -1,5 +1,5 @@
-// The vertex stage: feeds vertex attributes (by location) and gl_VertexIndex into the
-// interpreter 16 vertices a batch, and collects gl_Position, gl_ClipDistance, gl_PointSize and
+// The vertex stage: feeds vertex attributes (by location), gl_VertexIndex and
+// gl_InstanceIndex into the interpreter 16 vertices a batch, instance after instance, and collects gl_Position, gl_ClipDistance, gl_PointSize and
 // the location outputs into one float record per vertex, in the clipper's layout.
 #pragma once
 #include <cstdint>
@@ -18,6 +18,7 @@ namespace pipette::pipeline {
 struct VertexAttribute {
   int32_t location = 0;
   uint32_t components = 4;
+  uint32_t divisor = 0;         // glVertexAttribDivisor: 0 per vertex, n: advances every n instances
   std::vector<uint32_t> words;  // vertexCount * components
   static VertexAttribute fromFloats(int32_t location, uint32_t components, const std::vector<float>& values);
 };
@@ -48,14 +49,16 @@ class VertexStage {
   // For binding uniforms and images before run().
   interp::Batch& batch() { return batch_; }
 
-  // Shades vertices 0 .. vertexCount-1 into `records` (vertexCount * stride floats). Stops at
-  // the first batch that fails (instruction budget) and returns its error.
+  // Shades vertices 0 .. vertexCount-1 of instances 0 .. instanceCount-1 into `records`
+  // (instanceCount * vertexCount * stride floats; vertex v of instance i is record
+  // i * vertexCount + v). Stops at the first batch that fails (instruction budget) and
+  // returns its error.
   interp::RunResult run(const std::vector<VertexAttribute>& attributes, uint32_t vertexCount,
-                        std::vector<float>& records);
+                        std::vector<float>& records, uint32_t instanceCount = 1);
 
  private:
-  void fillInputs(const std::vector<VertexAttribute>& attributes, uint32_t first, uint32_t count);
-  void readOutputs(uint32_t first, uint32_t count, std::vector<float>& records) const;
+  void fillInputs(const std::vector<VertexAttribute>& attributes, uint32_t first, uint32_t count, uint32_t instance);
+  void readOutputs(uint32_t first, uint32_t count, size_t recordBase, std::vector<float>& records) const;
 
   std::shared_ptr<const interp::Module> module_;
   interp::Batch batch_;

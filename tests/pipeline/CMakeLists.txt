@@ -10,3 +10,6 @@ pipette_add_test(pipeline_output_merger_test SOURCES output_merger_test.cpp LIBS
 pipette_add_test(pipeline_vertex_stage_test SOURCES vertex_stage_test.cpp LIBS pipette_pipeline SPIRV-Tools-static)
 pipette_add_test(pipeline_renderer_test SOURCES renderer_test.cpp LIBS pipette_pipeline)
 pipette_add_test(pipeline_texture_test SOURCES texture_test.cpp LIBS pipette_pipeline)
+pipette_add_test(pipeline_renderer_texturing_test SOURCES renderer_texturing_test.cpp LIBS pipette_pipeline)
+find_package(JPEG REQUIRED)
+pipette_add_test(pipeline_texture_loader_test SOURCES texture_loader_test.cpp LIBS pipette_pipeline JPEG::JPEG)
