@@ -2,6 +2,8 @@
 // 8 bits a channel, so values are rounded to n/255 here too; depth textures keep floats.
 #include "pipeline/shader_test/piglit_textures.hpp"
 
+#include "pipeline/procedural_textures.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -38,15 +40,6 @@ SamplerState nearestClamped() {
 }
 
 const glm::vec4 kRed(1, 0, 0, 1), kGreen(0, 1, 0, 1), kBlue(0, 0, 1, 1), kWhite(1, 1, 1, 1);
-
-// piglit_rgbw_image: red bottom-left, green bottom-right, blue top-left, white top-right.
-TextureLevel rgbwImage(int w, int h) {
-  TextureLevel l = solidLevel(w, h, 1);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      store(l, x, y, 0, x < w / 2 && y < h / 2 ? kRed : y < h / 2 ? kGreen : x < w / 2 ? kBlue : kWhite, true);
-  return l;
-}
 
 std::optional<int> toInt(const std::string& word) {
   char* end = nullptr;
@@ -86,7 +79,7 @@ std::unique_ptr<Texture> rgbwTexture(const std::vector<std::string>& w, int* uni
   auto u = toInt(w[0]), width = toInt(w[1]), height = toInt(w[2]);
   if (!u || !width || !height || *width <= 0 || *height <= 0) return *error = "texture rgbw takes UNIT (W, H)", nullptr;
   *unit = *u;
-  return std::make_unique<Texture>(ImageDim::Dim2D, false, std::vector<TextureLevel>{rgbwImage(*width, *height)},
+  return std::make_unique<Texture>(ImageDim::Dim2D, false, std::vector<TextureLevel>{pipeline::makeRgbwImage(*width, *height)},
                                    nearestClamped());
 }
 
@@ -99,10 +92,7 @@ std::unique_ptr<Texture> checkerboardTexture(const std::vector<std::string>& w, 
   if (width <= 0 || height <= 0 || level < 0) return *error = "texture checkerboard: bad size or level", nullptr;
   *unit = int(n[0]);
   glm::vec4 black(n[4], n[5], n[6], n[7]), white(n[8], n[9], n[10], n[11]);
-  TextureLevel l = solidLevel(width, height, 1);
-  int tw = std::max(1, width / 2), th = std::max(1, height / 2);
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x) store(l, x, y, 0, ((x / tw) & 1) == ((y / th) & 1) ? black : white, true);
+  TextureLevel l = pipeline::makeCheckerboardImage(width, height, width / 2, height / 2, black, white);
   SamplerState s;
   s.minFilter = s.magFilter = TextureFilter::Nearest;
   s.wrap = {TextureWrap::ClampToBorder, TextureWrap::ClampToBorder, TextureWrap::Repeat};
