@@ -167,5 +167,23 @@ TEST(RenderTexture, SceneFileTexturesAndTheirMistakes) {
   EXPECT_NE(r.out.find("filter 'fuzzy'"), std::string::npos) << r.out;
 }
 
+TEST(RenderTexture, SamplerArrayElementsAndVertexTextureFetch) {
+  std::string frag = writeTemp("array.frag", "#version 330 core\nin vec2 vUv;\nuniform sampler2D uTex[2];\nout vec4 color;\n"
+                                             "void main() { color = vUv.x < 0.5 ? texture(uTex[0], vUv) : texture(uTex[1], vUv); }\n");
+  pl::PngImage image = renderTo(frag + " \"--texture=uTex[0]=rgbw\" \"--texture=uTex[1]=checkerboard\" --filter nearest --size 16x16",
+                                "array.png");
+  EXPECT_EQ(pixel(image, 0, 15), glm::vec3(255, 0, 0));  // rgbw's red bottom-left quadrant
+  EXPECT_EQ(pixel(image, 8, 15), glm::vec3(0, 0, 0));    // the checkerboard's black tile
+  // The vertex shader lifts a quad by the red channel of the texel it reads (textureLod).
+  std::string vert = writeTemp("lift.vert", "#version 330 core\nlayout(location = 0) in vec3 aPosition;\n"
+                                            "uniform sampler2D uHeight;\nout vec2 vUv;\nvoid main() {\n  vUv = vec2(0.5);\n"
+                                            "  float h = textureLod(uHeight, vec2(0.25, 0.25), 0.0).r;\n"
+                                            "  gl_Position = vec4(aPosition.xz * 0.2, 0.0, 1.0) + vec4(0.0, 0.5 * h, 0.0, 0.0);\n}\n");
+  std::string white = writeTemp("white.frag", "#version 330 core\nin vec2 vUv;\nout vec4 color;\nvoid main() { color = vec4(1.0); }\n");
+  pl::PngImage lifted = renderTo(vert + " " + white + " --mesh plane --texture uHeight=rgbw,nearest --size 32x32", "lifted.png");
+  EXPECT_EQ(pixel(lifted, 16, 16).r < 128.0f, true) << "the quad left the centre";
+  EXPECT_EQ(pixel(lifted, 16, 8), glm::vec3(255, 255, 255)) << "it rose by a quarter of the image";
+}
+
 }  // namespace
 }  // namespace pipette::cli::test
