@@ -165,6 +165,9 @@ void LegacyState::writeLighting(LegacyUniformTarget& data) const {
 }
 
 void LegacyState::writeMisc(LegacyUniformTarget& data) const {
+  put(data, "pipette_DepthRange.near", {0});  // glDepthRange(0, 1)
+  put(data, "pipette_DepthRange.far", {1});
+  put(data, "pipette_DepthRange.diff", {1});
   put(data, "pipette_Point.size", {1});
   put(data, "pipette_Point.sizeMin", {0});
   put(data, "pipette_Point.sizeMax", {255});

@@ -97,6 +97,24 @@ std::optional<ProbeFailure> runProbe(const TestCommand& command, const std::arra
   return f;
 }
 
+std::optional<ProbeFailure> runDepthProbe(const TestCommand& command, const std::array<float, 4>& tolerance,
+                                          const pipeline::Framebuffer& framebuffer) {
+  const ProbeSpec& p = command.probe;
+  const int x = int(p.x), y = int(p.y);
+  float depth = 0.0f;
+  if (framebuffer.hasDepth() && x >= 0 && y >= 0 && x < int(framebuffer.width()) && y < int(framebuffer.height()))
+    depth = framebuffer.depthBuffer().load(uint32_t(x), uint32_t(y));
+  if (std::fabs(depth - float(p.expected[0])) <= tolerance[0]) return std::nullopt;
+  ProbeFailure f;
+  f.line = command.line;
+  f.x = x;
+  f.y = y;
+  f.channels = 1;
+  f.expected[0] = p.expected[0];
+  f.observed[0] = depth;
+  return f;
+}
+
 std::string ProbeFailure::format() const {
   std::string s = "line " + std::to_string(line) + ": probe at (" + std::to_string(x) + ", " + std::to_string(y) +
                   ") expected";

@@ -23,5 +23,8 @@ struct ProbeFailure {
 // Runs one probe command; nullopt when it passes.
 std::optional<ProbeFailure> runProbe(const TestCommand& command, const std::array<float, 4>& tolerance,
                                      const pipeline::ColorTarget& target);
+// `probe depth x y d`: |depth - d| must not exceed tolerance[0] (piglit_probe_pixel_depth).
+std::optional<ProbeFailure> runDepthProbe(const TestCommand& command, const std::array<float, 4>& tolerance,
+                                          const pipeline::Framebuffer& framebuffer);
 
 }  // namespace pipette::shader_test

@@ -70,6 +70,19 @@ ProgramUniforms::ProgramUniforms(const pipeline::ShaderProgram& program) : progr
   }
 }
 
+// The frontend renames a student's name that is a later keyword or a Vulkan type name
+// (`uniform sampler2D sampler;` becomes pipette_sampler); the test still says "sampler".
+std::string ProgramUniforms::spirvName(const std::string& name) const {
+  std::string base = name.substr(0, name.find_first_of("[."));
+  for (const frontend::Reflection* r : {&program_.vertexShader.reflection, &program_.fragmentShader.reflection}) {
+    for (const frontend::SamplerBinding& s : r->samplers)
+      if (s.name == "pipette_" + base) return "pipette_" + name;
+    for (const frontend::UniformVariable& u : r->uniforms)
+      if (u.name.starts_with("pipette_" + base) && !u.name.starts_with(base)) return "pipette_" + name;
+  }
+  return name;
+}
+
 bool ProgramUniforms::isSampler(const std::string& name) const {
   std::string base = name.substr(0, name.find('['));
   for (const frontend::Reflection* r : {&program_.vertexShader.reflection, &program_.fragmentShader.reflection})
@@ -85,20 +98,21 @@ std::optional<std::string> ProgramUniforms::set(const TestCommand& c) {
   std::vector<int32_t> ints;
   if (!parseNumbers(c.valueWords, *type, floats, ints))
     return "uniform " + c.typeName + " takes " + std::to_string(type->count) + " value(s)";
-  if (type->kind == ValueKind::Int && type->count == 1 && isSampler(c.name)) {
-    samplerUnits_[c.name] = ints[0];
+  const std::string name = isSampler(c.name) || hasUniform(c.name) ? c.name : spirvName(c.name);
+  if (type->kind == ValueKind::Int && type->count == 1 && isSampler(name)) {
+    samplerUnits_[name] = ints[0];
     return std::nullopt;
   }
   bool found = false;
   for (std::vector<frontend::UniformData>& stage : data_)
     for (frontend::UniformData& d : stage) {
-    if (!d.has(c.name)) continue;
+    if (!d.has(name)) continue;
     found = true;
     // A type that does not match the declaration is GL_INVALID_OPERATION: glUniform does
     // nothing and shader_runner goes on, so the value stays as it was.
-    if (type->kind == ValueKind::Float) d.set(c.name, std::span<const float>(floats));
-    else if (type->kind == ValueKind::Int) d.set(c.name, std::span<const int32_t>(ints));
-    else d.set(c.name, std::span<const uint32_t>(reinterpret_cast<const uint32_t*>(ints.data()), ints.size()));
+    if (type->kind == ValueKind::Float) d.set(name, std::span<const float>(floats));
+    else if (type->kind == ValueKind::Int) d.set(name, std::span<const int32_t>(ints));
+    else d.set(name, std::span<const uint32_t>(reinterpret_cast<const uint32_t*>(ints.data()), ints.size()));
     }
   if (!found) return "cannot get location of uniform \"" + c.name + "\"";
   return std::nullopt;
@@ -109,6 +123,13 @@ std::vector<pipeline::UniformBinding> ProgramUniforms::bindings(int stage) const
   for (const frontend::UniformData& d : data_[size_t(stage)])
     if (!d.bytes().empty()) out.push_back({uint32_t(d.set()), uint32_t(d.binding()), d.bytes()});
   return out;
+}
+
+bool ProgramUniforms::hasUniform(const std::string& name) const {
+  for (const std::vector<frontend::UniformData>& stage : data_)
+    for (const frontend::UniformData& d : stage)
+      if (d.has(name)) return true;
+  return false;
 }
 
 int ProgramUniforms::samplerUnit(const std::string& name) const {

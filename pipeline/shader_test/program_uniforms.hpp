@@ -30,6 +30,8 @@ class ProgramUniforms {
 
  private:
   bool isSampler(const std::string& name) const;
+  bool hasUniform(const std::string& name) const;
+  std::string spirvName(const std::string& name) const;
 
   const pipeline::ShaderProgram& program_;
   std::array<std::vector<frontend::UniformData>, 2> data_;  // per stage: default block first

@@ -47,6 +47,18 @@ std::optional<std::string> parseProbe(const std::vector<std::string>& w, TestCom
   if (i >= w.size() || w[i] != "probe") return "unknown probe command";
   ++i;
   if (i < w.size() && w[i] == "warn") { p.warn = true; ++i; }
+  if (!p.relative && i < w.size() && w[i] == "depth") {
+    std::vector<double> n;
+    if (auto e = numbersFrom(w, i + 1, &n)) return e;
+    if (n.size() != 3) return "probe depth takes x y depth";
+    p.depth = true;
+    p.channels = 1;
+    p.x = n[0];
+    p.y = n[1];
+    p.expected[0] = n[2];
+    c->kind = CommandKind::Probe;
+    return std::nullopt;
+  }
   if (i < w.size() && w[i] == "all") { p.all = true; ++i; }
   if (i < w.size() && w[i] == "rect") { p.rect = true; ++i; }
   if (i >= w.size() || (w[i] != "rgb" && w[i] != "rgba"))

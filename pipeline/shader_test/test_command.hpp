@@ -33,6 +33,7 @@ enum class CommandKind {
 
 struct ProbeSpec {
   bool all = false, rect = false, relative = false, warn = false;
+  bool depth = false;          // probe depth x y d: expected[0] is the depth
   int channels = 4;            // 3 for rgb
   double x = 0, y = 0, w = 1, h = 1;  // pixels, or fractions when relative
   double expected[4] = {0, 0, 0, 1};

@@ -158,7 +158,8 @@ TestRun::Outcome TestRun::clear() {
 }
 
 TestRun::Outcome TestRun::probe(const TestCommand& c) {
-  std::optional<ProbeFailure> f = runProbe(c, tolerance_, framebuffer_->colorTarget(0));
+  std::optional<ProbeFailure> f = c.probe.depth ? runDepthProbe(c, tolerance_, *framebuffer_)
+                                                : runProbe(c, tolerance_, framebuffer_->colorTarget(0));
   if (!f) return std::nullopt;
   if (c.probe.warn) {
     result_.failures.push_back(f->format() + " (warning only)");
