@@ -62,6 +62,9 @@ std::string prelude(const std::string& code) {
   std::string line = "precision highp float; precision highp int;";
   for (const ShadertoyUniform& u : kShadertoyUniforms)
     if (!declaresUniform(code, u.name)) line += std::string(" uniform ") + u.type + " " + u.name + ";";
+  // Only when used: nothing feeds it unless a channel has an image.
+  if (std::regex_search(code, std::regex("\\biChannelResolution\\b")) && !declaresUniform(code, "iChannelResolution"))
+    line += " uniform vec3 iChannelResolution[4];";
   return line + " out vec4 pipette_fragColor;";
 }
 

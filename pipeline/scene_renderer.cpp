@@ -239,6 +239,35 @@ bool SceneRenderer::prepare(std::vector<fe::Diagnostic>& diagnostics) {
   return ok;
 }
 
+namespace {
+
+// glslViewer's u_tex0Resolution (the size of u_tex0) and Shadertoy's iChannelResolution[i]
+// (width, height, 1), for the samplers that got a texture; Shadertoy's unbound channels are 0.
+void feedTextureSizes(StageUniforms& stage, const std::vector<ImageBinding>& images) {
+  auto feed = [&](const std::string& name, std::array<int32_t, 3> size, bool shadertoy) {
+    for (const fe::UniformVariable& u : stage.shader().reflection.uniforms) {
+      if (u.displayName != name.substr(0, name.find('[')) || u.scalarKind != fe::ScalarKind::Float) continue;
+      UniformSetting setting;
+      setting.name = name;
+      setting.allIntegers = false;
+      for (int c = 0; c < std::min(u.componentCount, 3); ++c) setting.values.push_back(c < 2 ? size[size_t(c)] : shadertoy ? 1 : 0);
+      std::string error;
+      stage.apply(setting, error);  // a declaration of another shape stays as it is
+    }
+  };
+  for (int i = 0; i < 4; ++i) feed("iChannelResolution[" + std::to_string(i) + "]", {0, 0, 0}, true);
+  for (const fe::SamplerBinding& s : stage.shader().reflection.samplers)
+    for (const ImageBinding& b : images) {
+      if (!s.used || uint32_t(s.set) != b.set || uint32_t(s.binding) != b.binding || s.arraySize) continue;
+      std::array<int32_t, 3> size = b.image->size(0);
+      feed(s.displayName + "Resolution", size, false);
+      if (s.displayName.starts_with("iChannel") && s.displayName.size() == 9)
+        feed("iChannelResolution[" + s.displayName.substr(8) + "]", size, true);
+    }
+}
+
+}  // namespace
+
 // Textures by sampler name: the scene's, then the object's, then the command line's (the
 // last spec naming a sampler wins). A non-positional spec that no object declares is an error,
 // as an undeclared --set is.
@@ -252,6 +281,8 @@ bool SceneRenderer::bindTextures(std::vector<fe::Diagnostic>& diagnostics) {
     specs.insert(specs.end(), options_.textures.begin(), options_.textures.end());
     p->call.vertexImages = textures_->bind(p->program->vertexShader, specs, diagnostics, p->boundSamplers);
     p->call.fragmentImages = textures_->bind(p->program->fragmentShader, specs, diagnostics, p->boundSamplers);
+    feedTextureSizes(*p->vertexUniforms, p->call.vertexImages);
+    feedTextureSizes(*p->fragmentUniforms, p->call.fragmentImages);
     everyStage.insert(everyStage.end(), {&p->program->vertexShader, &p->program->fragmentShader});
   }
   auto declared = [&](const TextureSpec& spec) {

@@ -81,6 +81,8 @@ std::vector<ImageBinding> TextureBinder::bind(const fe::CompiledShader& shader, 
                                               std::vector<fe::Diagnostic>& diagnostics, std::set<std::string>& bound) {
   std::vector<ImageBinding> out;
   for (const fe::SamplerBinding& s : shader.reflection.samplers) {
+    // glslang gives unused samplers the binding of a used one; they are not in the module.
+    if (!s.used) continue;
     const uint32_t elements = uint32_t(std::max(1, s.arraySize));
     std::vector<const TextureSpec*> chosen(elements, nullptr);
     for (const TextureSpec& spec : specs) {

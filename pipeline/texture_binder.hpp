@@ -26,7 +26,7 @@ bool specNamesSampler(const std::string& specName, const frontend::SamplerBindin
 
 class TextureBinder {
  public:
-  // The bindings for one stage: for every declared sampler (and array element) the LAST spec
+  // The bindings for one stage: for every used sampler (and array element) the LAST spec
   // that names it. Bound display names go into `bound`; an image that cannot be loaded is an
   // error diagnostic pointing at the spec (its scene-file line or command-line argument).
   std::vector<ImageBinding> bind(const frontend::CompiledShader& shader, std::span<const TextureSpec> specs,

@@ -185,5 +185,22 @@ TEST(RenderTexture, SamplerArrayElementsAndVertexTextureFetch) {
   EXPECT_EQ(pixel(lifted, 16, 8), glm::vec3(255, 255, 255)) << "it rose by a quarter of the image";
 }
 
+TEST(RenderTexture, TextureSizesFeedTheResolutionUniforms) {
+  std::string png = writeRgbwPng("rgbw_size.png");  // 2x2
+  std::string toy = writeTemp("size_toy.frag",
+                              "void mainImage(out vec4 fragColor, in vec2 fragCoord) {\n"
+                              "  fragColor = vec4(iChannelResolution[0].xy / 8.0, iChannelResolution[1].x, 1.0);\n"
+                              "  fragColor.b += texture(iChannel0, vec2(0.0)).g;  // red: adds 0\n}\n");
+  std::string out;
+  pl::PngImage image = renderTo(toy + " " + png + " --filter nearest --size 1x1", "size_toy.png", &out);
+  EXPECT_EQ(pixel(image, 0, 0), glm::vec3(64, 64, 0));  // 2 / 8 = 0.25; channel 1 has no image
+  EXPECT_EQ(out.find("warning"), std::string::npos) << out;
+  std::string viewer = writeTemp("size_viewer.frag", "uniform sampler2D u_tex0;\nuniform vec2 u_tex0Resolution;\n"
+                                                     "void main() { gl_FragColor = vec4(u_tex0Resolution / 8.0, texture2D(u_tex0, vec2(0.0)).b, 1.0); }\n");
+  image = renderTo(viewer + " " + png + " --size 1x1", "size_viewer.png", &out);
+  EXPECT_EQ(pixel(image, 0, 0).r, 64.0f);
+  EXPECT_EQ(out.find("warning"), std::string::npos) << out;
+}
+
 }  // namespace
 }  // namespace pipette::cli::test
