@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include <jpeglib.h>
+#include <png.h>
 
 #include "pipeline/image_io.hpp"
 #include "pipeline/jpeg_reader.hpp"
@@ -155,6 +156,35 @@ TEST(TextureLoader, JpegDecodesToRgba) {
   std::unique_ptr<Texture> t = loadTexture(path, {}, nearest());
   EXPECT_EQ(t->size(0), (std::array<int32_t, 3>{16, 8, 0}));
   EXPECT_THROW(readImageFile(tempPath("missing.png")), ImageIoError);
+}
+
+// A 1x1 16-bit RGB PNG holding (65535, 32768, 1) (big-endian samples, as PNG stores them).
+std::string write16BitPng(const std::string& name) {
+  std::string path = tempPath(name);
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  png_init_io(png, f);
+  png_set_IHDR(png, info, 1, 1, 16, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  png_byte row[6] = {0xFF, 0xFF, 0x80, 0x00, 0x00, 0x01};
+  png_write_row(png, row);
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  std::fclose(f);
+  return path;
+}
+
+TEST(TextureLoader, SixteenBitPngKeepsItsPrecision) {
+  std::unique_ptr<Texture> t = loadTexture(write16BitPng("deep.png"), {}, nearest());
+  const float* texel = t->level(0)->texel(0, 0, 0);
+  EXPECT_FLOAT_EQ(texel[0], 1.0f);
+  EXPECT_FLOAT_EQ(texel[1], 32768.0f / 65535.0f);
+  EXPECT_FLOAT_EQ(texel[2], 1.0f / 65535.0f);  // below one 8-bit step
+  EXPECT_FLOAT_EQ(texel[3], 1.0f);
+  SamplerKind ints;
+  ints.format = TexelFormat::Uint;
+  EXPECT_EQ(loadTexture(write16BitPng("deep_uint.png"), ints, nearest())->level(0)->texel(0, 0, 0)[1], 32768.0f);
 }
 
 }  // namespace
