@@ -50,6 +50,20 @@ bool compareValues(double have, const std::string& op, double want) {
   return false;
 }
 
+// Extensions whose GLSL the frontend compiles and Pipette runs in full (the first two are
+// core in GL 4.0 / 4.2; piglit's tests of all three pass).
+constexpr const char* kExtensions[] = {
+    "GL_ARB_shader_bit_encoding",
+    "GL_ARB_shading_language_packing",
+    "GL_EXT_shader_integer_mix",
+};
+
+bool supportsExtension(const std::string& name) {
+  for (const char* e : kExtensions)
+    if (name == e) return true;
+  return false;
+}
+
 std::string at(const Requirement& r) { return "line " + std::to_string(r.line) + ": "; }
 
 std::string versionText(double v, int scale) {
@@ -84,11 +98,16 @@ std::optional<std::string> checkOne(const Requirement& r) {
                     r.comparison.c_str(), r.value, *have);
       return at(r) + buffer;
     }
-    case K::Extension:
-      if (!r.name.empty() && r.name[0] == '!') return std::nullopt;  // "not supported": true
-      return at(r) + "requires " + r.name + ", which Pipette does not implement";
+    case K::Extension: {
+      const bool negated = !r.name.empty() && r.name[0] == '!';
+      const std::string name = negated ? r.name.substr(1) : r.name;
+      if (supportsExtension(name) != negated) return std::nullopt;
+      if (negated) return at(r) + "requires that " + name + " be absent; Pipette implements it";
+      return at(r) + "requires " + name + ", which Pipette does not implement";
+    }
     default:
-      return std::nullopt;  // SIZE, rlimit, and lines piglit itself ignores
+      if (r.text.rfind("SPIRV ONLY", 0) == 0) return at(r) + "the test runs only as SPIR-V (shader_runner -spirv)";
+      return std::nullopt;  // SIZE, rlimit, SPIRV YES, and lines piglit itself ignores
   }
 }
 

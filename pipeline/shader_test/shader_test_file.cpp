@@ -134,6 +134,8 @@ ParseResult parseShaderTest(const std::string& path, const std::string& text) {
         s.passthrough = name == "vertex shader passthrough";
         file.shaders.push_back(s);
         shader = &file.shaders.back();
+      } else if (name.ends_with(" spirv")) {
+        section = Section::Ignored;  // the SPIR-V alternative to GLSL sections (shader_runner -spirv)
       } else if (name.find("shader") != std::string::npos || name.find("program") != std::string::npos ||
                  name == "geometry layout") {
         section = Section::Ignored;  // stages and formats Pipette does not run: the file is skipped

@@ -169,6 +169,13 @@ std::optional<std::string> parseTestCommand(const std::string& rawLine, int line
     c->kind = CommandKind::Texture;
     c->mode = w[1];
     c->words = rest(2);
+    // The kinds piglit_textures makes; the others (integer, storage, arrays, ...) are unsupported.
+    const bool made = c->mode == "checkerboard" || c->mode == "miptree" || c->mode == "shadow1D" ||
+                      c->mode == "shadow2D" || (c->mode == "rgbw" && c->words[0] != "2DArray" && c->words[0] != "1DArray");
+    if (!made) {
+      c->kind = CommandKind::Unsupported;
+      c->mode = "texture " + w[1] + (c->mode == "rgbw" ? " " + c->words[0] : "");
+    }
     return std::nullopt;
   }
   if (first == "texparameter" && w.size() == 4) {
@@ -179,6 +186,29 @@ std::optional<std::string> parseTestCommand(const std::string& rawLine, int line
   if (first == "hint") { c->kind = CommandKind::Hint; c->words = rest(1); return std::nullopt; }
   if (first == "link" && w.size() == 2 && (w[1] == "success" || w[1] == "error")) {
     c->kind = w[1] == "success" ? CommandKind::LinkSuccess : CommandKind::LinkError;
+    return std::nullopt;
+  }
+  if (first == "depthfunc" && w.size() == 2) {
+    c->kind = CommandKind::DepthFunc;
+    c->mode = w[1];
+    return std::nullopt;
+  }
+  if (first == "provoking" && w.size() == 3 && w[1] == "vertex") {
+    c->kind = CommandKind::ProvokingVertex;
+    c->mode = w[2];
+    return std::nullopt;
+  }
+  // shader_runner commands for GL machinery Pipette does not have (queries, buffers, other
+  // framebuffers, display lists, ...): known, and reported as unsupported rather than unknown.
+  static const char* const kUnsupported[] = {
+      "verify", "active", "atomic", "ssbo", "xfb", "fb", "blit", "compute", "image", "memory", "blend",
+      "subuniform", "patch", "program", "newlist", "endlist", "calllist", "deletelist", "viewport",
+      "light", "polygon", "resident", "vertex", "multidraw", "block", "ubo", "parameter", "texcoord", "fbfetch"};
+  bool unsupported = first == "draw" && w.size() > 1 && (w[1] == "elements" || w[1] == "instanced");
+  for (const char* u : kUnsupported) unsupported = unsupported || first == u;
+  if (unsupported) {
+    c->kind = CommandKind::Unsupported;
+    c->mode = first + (w.size() > 1 ? " " + w[1] : "");
     return std::nullopt;
   }
   return "unknown command '" + line.substr(line.find_first_not_of(" \t")) + "'";

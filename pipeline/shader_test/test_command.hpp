@@ -29,6 +29,9 @@ enum class CommandKind {
   Hint,            // hint ... (accepted, no effect)
   LinkSuccess,     // link success
   LinkError,       // link error
+  DepthFunc,       // depthfunc GL_LESS
+  ProvokingVertex, // provoking vertex first|last
+  Unsupported,     // a shader_runner command Pipette does not implement (the file is skipped)
 };
 
 struct ProbeSpec {

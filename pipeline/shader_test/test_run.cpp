@@ -129,6 +129,20 @@ TestRun::Outcome TestRun::runCommand(const TestCommand& c) {
     case CommandKind::Color: legacy_.color = glm::vec4(float(n[0]), float(n[1]), float(n[2]), float(n[3])); return std::nullopt;
     case CommandKind::Hint: return std::nullopt;
     case CommandKind::LinkSuccess: return requireProgram();
+    case CommandKind::DepthFunc: return depthFunc(c);
+    case CommandKind::ProvokingVertex:
+      if (c.mode != "first" && c.mode != "last") return "provoking vertex is first or last";
+      provokingFirst_ = c.mode == "first";
+      return std::nullopt;
+    case CommandKind::Unsupported:
+      // A feature the file needs and Pipette lacks: skip (unless it has already failed).
+      if (result_.status == TestStatus::Pass) {
+        result_.status = TestStatus::Skip;
+        result_.message = "line " + std::to_string(c.line) + ": shader_runner's `" + c.mode +
+                          "` is not implemented by Pipette's shader-test runner";
+      }
+      stopped_ = true;
+      return std::nullopt;
     case CommandKind::LinkError:
       if (program_) return stopped_ = true, std::string("shader link error expected, but it was successful");
       return std::nullopt;
@@ -149,6 +163,17 @@ TestRun::Outcome TestRun::enable(const TestCommand& c, bool on) {
   else if (cap == "GL_PROGRAM_POINT_SIZE" || cap == "GL_VERTEX_PROGRAM_POINT_SIZE") programPointSize_ = on;
   else return stopped_ = true, "enable/disable " + cap + " is not supported by Pipette's shader-test runner";
   return std::nullopt;
+}
+
+TestRun::Outcome TestRun::depthFunc(const TestCommand& c) {
+  static const std::pair<const char*, pipeline::CompareFunc> kFuncs[] = {
+      {"GL_NEVER", pipeline::CompareFunc::Never},     {"GL_LESS", pipeline::CompareFunc::Less},
+      {"GL_EQUAL", pipeline::CompareFunc::Equal},     {"GL_LEQUAL", pipeline::CompareFunc::LessEqual},
+      {"GL_GREATER", pipeline::CompareFunc::Greater}, {"GL_NOTEQUAL", pipeline::CompareFunc::NotEqual},
+      {"GL_GEQUAL", pipeline::CompareFunc::GreaterEqual}, {"GL_ALWAYS", pipeline::CompareFunc::Always}};
+  for (const auto& [name, func] : kFuncs)
+    if (c.mode == name) return depthFunc_ = func, std::nullopt;
+  return "unknown depth function '" + c.mode + "'";
 }
 
 TestRun::Outcome TestRun::clear() {

@@ -37,6 +37,7 @@ class TestRun {
   Outcome drawArrays(const TestCommand& c);
   Outcome enable(const TestCommand& c, bool on);
   Outcome clear();
+  Outcome depthFunc(const TestCommand& c);
   Outcome probe(const TestCommand& c);
   Outcome requireProgram() const;
 
@@ -62,7 +63,8 @@ class TestRun {
   glm::vec4 clearColor_{0.0f};
   float clearDepth_ = 1.0f;
   bool clearColorBit_ = false, clearDepthBit_ = false;
-  bool depthTest_ = false, programPointSize_ = false;
+  bool depthTest_ = false, programPointSize_ = false, provokingFirst_ = false;
+  pipeline::CompareFunc depthFunc_ = pipeline::CompareFunc::Less;
   pipeline::CullMode cull_ = pipeline::CullMode::None;
   bool stopped_ = false;
 };

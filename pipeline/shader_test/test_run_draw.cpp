@@ -152,6 +152,8 @@ TestRun::Outcome TestRun::draw(PrimitiveTopology topology, std::vector<Attribute
   call.state.raster.programPointSize = programPointSize_;
   call.state.viewport = {0.0f, 0.0f, float(framebuffer_->width()), float(framebuffer_->height())};
   call.state.depth.testEnable = depthTest_;
+  call.state.depth.func = depthFunc_;
+  call.state.raster.provokingVertex = provokingFirst_ ? pipeline::ProvokingVertex::First : pipeline::ProvokingVertex::Last;
   call.clipPlanes = legacy_.eyeClipPlanes();
   for (int stage = 0; stage < 2; ++stage) legacy_.writeUniforms(uniforms_->block(stage));
   call.vertexUniforms = uniforms_->bindings(0);
