@@ -4,6 +4,7 @@
 #include "frontend/glsl_compiler.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <exception>
 
 #include "frontend/ast_facts.hpp"
@@ -59,6 +60,24 @@ void useLowerLeftOrigin(std::vector<uint32_t>& words) {
 }
 
 // Where the student declared each interface variable, and whether the location was explicit.
+// Whether `smooth`, `flat` or `noperspective` is written before the declared name on its line
+// (glslang marks every varying smooth, and SPIR-V has no decoration for it).
+bool hasInterpolationQualifier(const SourceText& source, int line, int column) {
+  if (line <= 0 || column <= 0) return false;
+  std::string_view before = source.line(line).substr(0, size_t(column - 1));
+  for (std::string_view word : {"smooth", "flat", "noperspective"}) {
+    size_t at = before.find(word);
+    while (at != std::string_view::npos) {
+      bool startOk = at == 0 || !(std::isalnum(static_cast<unsigned char>(before[at - 1])) || before[at - 1] == '_');
+      size_t end = at + word.size();
+      bool endOk = end >= before.size() || !(std::isalnum(static_cast<unsigned char>(before[end])) || before[end] == '_');
+      if (startOk && endOk) return true;
+      at = before.find(word, at + 1);
+    }
+  }
+  return false;
+}
+
 void annotateDeclarations(const AstFacts& facts, const SourceText& source, std::vector<StageVariable>& vars) {
   for (StageVariable& v : vars) {
     if (!v.builtIn.empty()) continue;
@@ -73,6 +92,7 @@ void annotateDeclarations(const AstFacts& facts, const SourceText& source, std::
       SourcePosition p = source.positionOf(offset);
       v.declarationLine = p.line, v.declarationColumn = p.column;
     }
+    v.explicitInterpolation = hasInterpolationQualifier(source, v.declarationLine, v.declarationColumn);
   }
 }
 

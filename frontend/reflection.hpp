@@ -40,6 +40,7 @@ struct StageVariable {
   bool legacy = false;       // a lowered legacy name (see legacy_builtins.hpp)
   bool used = false;         // read or written by the code
   bool explicitLocation = false;  // layout(location = N) in the source (filled by compileShader)
+  bool explicitInterpolation = false;  // smooth/flat/noperspective written in the source (ditto)
   int declarationLine = 0;   // where the student declared it (filled by compileShader; 0 = unknown)
   int declarationColumn = 0;
   uint32_t variableId = 0;   // the SPIR-V OpVariable (for gl_PerVertex members, the block)

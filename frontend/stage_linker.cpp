@@ -53,6 +53,8 @@ bool linkLegacyColor(const CompiledShader& vs, const CompiledShader& fs, const S
   }
   VaryingLink link{in.name, front ? front->name : back->name, front && back ? back->name : "",
                    in.location, front ? front->location : back->location, front && back ? back->location : -1, 1};
+  link.explicitInterpolation = in.explicitInterpolation || (front && front->explicitInterpolation) ||
+                               (back && back->explicitInterpolation);
   r.varyings.push_back(link);
   return true;
 }
@@ -119,7 +121,8 @@ LinkResult linkStages(const CompiledShader& vs, const CompiledShader& fs) {
       continue;
     }
     checkPair(vs, fs, *out, in, r);
-    r.varyings.push_back({in.name, out->name, "", in.location, out->location, -1, in.locationCount});
+    r.varyings.push_back({in.name, out->name, "", in.location, out->location, -1, in.locationCount,
+                          in.explicitInterpolation || out->explicitInterpolation});
   }
   r.ok = !hasErrors(r.diagnostics);
   return r;

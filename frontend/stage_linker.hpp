@@ -18,6 +18,9 @@ struct VaryingLink {
   int vertexLocation = -1;
   int backVertexLocation = -1;
   int locationCount = 1;          // locations the varying spans (arrays, matrices)
+  // An interpolation qualifier written on either side: the legacy colours then ignore
+  // glShadeModel (GL 3.x compatibility profile, section 2.14.7 "Flatshading").
+  bool explicitInterpolation = false;
 };
 
 struct LinkResult {

@@ -67,10 +67,11 @@ void FragmentStage::bindVaryings(const VertexOutputLayout& layout, const fronten
       Varying var;
       var.memoryOffset = v.memoryOffset + s.firstWord * uint32_t(kLanes);
       var.words = s.words;
-      // An interpolation qualifier on a redeclared gl_Color takes precedence over the shade
-      // model (GL 3.0 compatibility, 2.19.1); `smooth` is not visible in SPIR-V, so only
-      // flat and noperspective are honoured here.
-      const bool qualified = v.interpolation != interp::Interpolation::Smooth;
+      // An interpolation qualifier on a redeclared gl_Color (or on the vertex shader's
+      // gl_FrontColor/gl_BackColor) takes precedence over the shade model (GL 3.0
+      // compatibility, 2.19.1). SPIR-V has no `smooth` decoration: the linker says whether
+      // one was written.
+      const bool qualified = v.interpolation != interp::Interpolation::Smooth || (found && found->explicitInterpolation);
       var.mode = (raster.flatShade && followsShadeModel(v.name) && !qualified) ? InterpolationMode::Flat
                                                                                 : modeOf(v.interpolation);
       if (found) {

@@ -38,6 +38,25 @@ const VaryingLink* linkFor(const LinkResult& r, const std::string& fragmentInput
 
 }  // namespace
 
+// SPIR-V has no decoration for `smooth`; the link records whether a qualifier was written, so
+// that a redeclared `smooth out vec4 gl_FrontColor` wins over glShadeModel(GL_FLAT).
+TEST(StageLinker, RecordsWrittenInterpolationQualifiers) {
+  LinkResult r = link(R"(#version 130
+smooth out vec4 gl_FrontColor;
+out vec4 vPlain;
+void main() { gl_FrontColor = gl_Color; vPlain = gl_Color; gl_Position = gl_Vertex; }
+)", R"(#version 130
+in vec4 vPlain;
+void main() { gl_FragColor = gl_Color + vPlain; }
+)");
+  ASSERT_TRUE(r.ok) << formatDiagnostics(r.diagnostics);
+  const VaryingLink* color = linkFor(r, "pipette_Color");
+  const VaryingLink* plain = linkFor(r, "vPlain");
+  ASSERT_TRUE(color && plain);
+  EXPECT_TRUE(color->explicitInterpolation);
+  EXPECT_FALSE(plain->explicitInterpolation);
+}
+
 TEST(StageLinker, MatchingNamesLink) {
   LinkResult r = link(kVs, "#version 330 core\nin vec3 vNormal;\nflat in int vId;\nin vec2 vUv;\nout vec4 c;\n"
                            "void main() { c = vec4(vNormal, float(vId)) + vec4(vUv, 0.0, 0.0) + gl_FragCoord; }\n");
