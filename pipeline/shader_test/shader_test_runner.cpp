@@ -7,10 +7,6 @@
 #include <fstream>
 #include <sstream>
 
-#if defined(__SSE__)
-#include <xmmintrin.h>
-#endif
-
 #include "pipeline/shader_test/requirements.hpp"
 #include "pipeline/shader_test/test_run.hpp"
 
@@ -28,21 +24,8 @@ const char* statusName(TestStatus status) {
 
 namespace {
 
-// Denormals flushed to zero while shaders run on this thread (MXCSR FTZ + DAZ), as GPUs and
-// llvmpipe do; GLSL allows either, and piglit's fs-underflow-* tests expect the flush.
-class FlushDenormals {
- public:
-#if defined(__SSE__)
-  FlushDenormals() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | 0x8040u); }
-  ~FlushDenormals() { _mm_setcsr(saved_); }
-
- private:
-  unsigned saved_;
-#endif
-};
-
 void runParsed(const ShaderTestFile& file, const RunOptions& options, TestResult& result) {
-  FlushDenormals flush;
+  // (Denormals are flushed while shaders run by interp::Batch itself, as on GPUs.)
   if (std::optional<std::string> reason = unmetRequirement(file)) {
     result.status = TestStatus::Skip;
     result.message = *reason;
