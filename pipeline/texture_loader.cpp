@@ -70,18 +70,33 @@ struct Picture {
   const float* at(int32_t x, int32_t row) const { return rgba.data() + (size_t(row) * width + x) * 4; }
 };
 
-Picture readPicture(const std::string& source, const SamplerKind& kind, const TextureOptions& options) {
+// A generated image repeated into the layout the kind needs: a cube strip of six faces, each
+// tinted by its own colour (+X red, -X cyan, +Y green, -Y magenta, +Z blue, -Z yellow: which
+// face is which shows in the picture), or four layers (2D arrays, 3D) tinted red, green, blue
+// and white.
+Picture namedPicture(const TextureLevel& image, const SamplerKind& kind) {
+  const glm::vec4 kFaces[6] = {{1, 0.25f, 0.25f, 1}, {0.25f, 1, 1, 1}, {0.25f, 1, 0.25f, 1},
+                               {1, 0.25f, 1, 1},     {0.25f, 0.25f, 1, 1}, {1, 1, 0.25f, 1}};
+  const glm::vec4 kLayers[4] = {{1, 0.25f, 0.25f, 1}, {0.25f, 1, 0.25f, 1}, {0.25f, 0.25f, 1, 1}, {1, 1, 1, 1}};
+  const bool cube = kind.dim == interp::ImageDim::Cube;
+  const bool stacked = !cube && kind.dim != interp::ImageDim::Dim1D && (kind.arrayed || kind.dim == interp::ImageDim::Dim3D);
+  const int32_t across = cube ? 6 : 1, down = stacked ? 4 : 1;
   Picture p;
-  if (std::optional<TextureLevel> named = makeNamedImage(source)) {
-    p.width = named->width, p.height = named->height;
-    for (int32_t row = 0; row < p.height; ++row) {  // GL order -> picture order
-      const float* t = named->texel(0, p.height - 1 - row, 0);
-      p.rgba.insert(p.rgba.end(), t, t + size_t(p.width) * 4);
+  p.width = image.width * across, p.height = image.height * down;
+  p.rgba.resize(size_t(p.width) * p.height * 4);
+  for (int32_t row = 0; row < p.height; ++row)
+    for (int32_t x = 0; x < p.width; ++x) {
+      const float* t = image.texel(x % image.width, image.height - 1 - row % image.height, 0);  // GL order -> picture
+      const glm::vec4 tint = cube ? kFaces[x / image.width] : stacked ? kLayers[row / image.height] : glm::vec4(1.0f);
+      float* out = p.rgba.data() + (size_t(row) * p.width + x) * 4;
+      for (int c = 0; c < 4; ++c) out[c] = kind.format != TexelFormat::Float ? std::round(t[c] * 255.0f) : t[c] * tint[c];
     }
-    if (kind.format != TexelFormat::Float)
-      for (float& v : p.rgba) v = std::round(v * 255.0f);
-    return p;
-  }
+  return p;
+}
+
+Picture readPicture(const std::string& source, const SamplerKind& kind, const TextureOptions& options) {
+  if (std::optional<TextureLevel> named = makeNamedImage(source)) return namedPicture(*named, kind);
+  Picture p;
   PngImage image = readImageFile(source);
   p.width = int32_t(image.width), p.height = int32_t(image.height);
   p.rgba.resize(image.channels.size());

@@ -54,6 +54,8 @@ std::vector<TextureLevel> generateMipmaps(TextureLevel base, int32_t dims);
 // arrays and 3D square layers stacked top to bottom (layer 0 on top); 1D arrays one row per
 // layer from the top; cube maps a strip of six square faces left to right +X -X +Y -Y +Z -Z,
 // each face's top row at t = 0 as GL's cube faces run (cube arrays: strips stacked).
+// A generated image becomes a cube strip of six tinted faces, or four tinted layers for 2D
+// arrays and 3D textures, so every sampler kind can read one.
 // Throws ImageIoError (naming the file) when it cannot be read or has the wrong shape.
 std::unique_ptr<Texture> loadTexture(const std::string& source, const SamplerKind& kind, const TextureOptions& options);
 

@@ -150,6 +150,19 @@ TEST(RenderTexture, ExamplesRenderWithoutWarnings) {
   EXPECT_GT(different, 500);
   pl::PngImage scene = renderTo("shaders/examples/scenes/textured.toml --size 400x200", "textured_scene.png", &out);
   EXPECT_EQ(out.find("warning"), std::string::npos) << out;
+  // The mirror sphere reflects the camera's side of the world (+Z, tinted blue) at its centre
+  // and the sky (+Y, green) near its top.
+  pl::PngImage mirror = renderTo("shaders/examples/environment_map.vert shaders/examples/environment_map.frag "
+                                 "--texture uEnvironment=checkerboard,nearest --size 200x150", "mirror.png", &out);
+  EXPECT_EQ(out.find("warning"), std::string::npos) << out;
+  bool blue = false, green = false;
+  for (uint32_t x = 90; x < 110; ++x) {
+    glm::vec3 c = pixel(mirror, x, 75), top = pixel(mirror, x, 35);
+    blue = blue || (c.b > 200 && c.r < 100);
+    green = green || (top.g > 200 && top.b < 100);
+  }
+  EXPECT_TRUE(blue);
+  EXPECT_TRUE(green);
 }
 
 TEST(RenderTexture, SceneFileTexturesAndTheirMistakes) {

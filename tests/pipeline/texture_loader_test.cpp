@@ -9,6 +9,8 @@
 #include <jpeglib.h>
 #include <png.h>
 
+#include <glm/vec3.hpp>
+
 #include "pipeline/image_io.hpp"
 #include "pipeline/jpeg_reader.hpp"
 #include "pipeline/texture_loader.hpp"
@@ -185,6 +187,22 @@ TEST(TextureLoader, SixteenBitPngKeepsItsPrecision) {
   SamplerKind ints;
   ints.format = TexelFormat::Uint;
   EXPECT_EQ(loadTexture(write16BitPng("deep_uint.png"), ints, nearest())->level(0)->texel(0, 0, 0)[1], 32768.0f);
+}
+
+TEST(TextureLoader, GeneratedImagesFitEverySamplerKind) {
+  SamplerKind cube;
+  cube.dim = interp::ImageDim::Cube;
+  std::unique_ptr<Texture> sky = loadTexture("checkerboard", cube, nearest());
+  EXPECT_EQ(sky->size(0), (std::array<int32_t, 3>{64, 64, 0}));
+  EXPECT_EQ(sky->level(0)->depth, 6);
+  const float* posZ = sky->level(0)->texel(0, 0, 4);  // a white tile of +Z (the picture's top-left), tinted blue
+  EXPECT_EQ(glm::vec3(posZ[0], posZ[1], posZ[2]), glm::vec3(0.25f, 0.25f, 1.0f));
+  SamplerKind volume;
+  volume.dim = interp::ImageDim::Dim3D;
+  EXPECT_EQ(loadTexture("uv", volume, nearest())->size(0), (std::array<int32_t, 3>{64, 64, 4}));
+  SamplerKind ints;
+  ints.format = TexelFormat::Int;
+  EXPECT_EQ(loadTexture("rgbw", ints, nearest())->level(0)->texel(0, 0, 0)[0], 255.0f);
 }
 
 }  // namespace
