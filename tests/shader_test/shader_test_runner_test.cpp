@@ -3,6 +3,7 @@
 // on file lines), and the expectations comparison used by the conformance test.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 
 #include "pipeline/shader_test/expectations.hpp"
@@ -61,6 +62,21 @@ TEST(ShaderTestRunner, VertexDataFlatShadingAndWindowSize) {
   ASSERT_TRUE(r.framebuffer);
   EXPECT_EQ(r.framebuffer->width(), 64u);
   EXPECT_EQ(r.framebuffer->height(), 32u);
+}
+
+// Every hand-written case whose first line says "# Passes" passes.
+TEST(ShaderTestRunner, EveryCaseMarkedPassingPasses) {
+  int checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(PIPETTE_SOURCE_DIR) + "/tests/shader_test/cases")) {
+    std::ifstream in(entry.path());
+    std::string first;
+    std::getline(in, first);
+    if (first.rfind("# Passes", 0) != 0) continue;
+    ++checked;
+    TestResult r = runShaderTestFile(entry.path().string());
+    EXPECT_EQ(r.status, TestStatus::Pass) << entry.path() << ": " << r.message;
+  }
+  EXPECT_GE(checked, 5);
 }
 
 // Single-pixel probes compare floats with tolerance 0.01: 0.5 is stored as 128/255 = 0.50196.
