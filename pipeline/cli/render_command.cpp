@@ -107,9 +107,11 @@ bool parseSet(const std::string& text, pl::UniformSetting& s) {
 bool parseSize(const std::string& text, RenderArgs& a) {
   size_t x = text.find_first_of("xX");
   double w = 0, h = 0;
-  if (x == std::string::npos || !parseNumber(text.substr(0, x), w) || !parseNumber(text.substr(x + 1), h) || w < 1 ||
-      h < 1 || w > 16384 || h > 16384 || w != double(int(w)) || h != double(int(h)))
+  if (x == std::string::npos || !parseNumber(text.substr(0, x), w) || !parseNumber(text.substr(x + 1), h) ||
+      w != double(int64_t(w)) || h != double(int64_t(h)))
     return usageError("--size takes WIDTHxHEIGHT in pixels, like --size 800x600 (got '" + text + "')");
+  if (w < 1 || h < 1 || w > 16384 || h > 16384)
+    return usageError("--size " + text + ": each side must be 1 to 16384 pixels");
   a.size = std::pair{uint32_t(w), uint32_t(h)};
   return true;
 }

@@ -265,6 +265,9 @@ TEST(RenderCommand, SameImageForAnyThreadCount) {
 TEST(RenderCommand, UsageErrors) {
   EXPECT_EQ(runPipette("render --bogus").status, 2);
   EXPECT_EQ(runPipette("render --size 12 shaders/examples/phong.vert shaders/examples/phong.frag").status, 2);
+  CliRun huge = runPipette("render --size 100000x100000 shaders/examples/phong.vert shaders/examples/phong.frag");
+  EXPECT_EQ(huge.status, 2);
+  EXPECT_NE(huge.out.find("1 to 16384 pixels"), std::string::npos) << huge.out;
   CliRun swapped = runPipette("render shaders/examples/phong.frag shaders/examples/phong.vert");
   EXPECT_NE(swapped.status, 0);
   EXPECT_NE(swapped.out.find("vertex shader first"), std::string::npos) << swapped.out;
