@@ -222,6 +222,62 @@ void shadeTile(const FragmentContext& c, TileWorker& w, uint32_t tile) {
   }
 }
 
+struct FragmentInputs {
+  const DrawCall& call;
+  const ShaderProgram& program;
+  const VertexOutputLayout& layout;
+  Renderer::Scratch& scratch;
+  Framebuffer& framebuffer;
+  unsigned threads;
+  uint64_t budget;
+  std::vector<uint32_t>* overdraw;
+};
+
+// Rasterization and the fragment stage, tile by tile, on `threads` workers; adds the
+// fragment counts to `result` and reports the failure of the lowest failing tile.
+void shadeFragments(const FragmentInputs& in, DrawResult& result) {
+  const DrawCall& call = in.call;
+  Rasterizer rasterizer(in.framebuffer.width(), in.framebuffer.height());
+  rasterizer.binTriangles(in.scratch.triangles);
+  const interp::Module& fs = *in.program.fragment;
+  FragmentContext fc{call, rasterizer, in.scratch.triangles, in.scratch.records, in.layout.clip.stride(), in.framebuffer,
+                     call.state.depth.testEnable && !fs.writesFragDepth && !fs.usesDiscard, in.overdraw};
+  const unsigned workers = std::min<unsigned>(in.threads, std::max(1u, rasterizer.tileCount()));
+  std::vector<TileWorker> tileWorkers(workers);
+  for (TileWorker& w : tileWorkers) {
+    w.stage = std::make_unique<FragmentStage>(in.program.fragment, in.layout, in.program.link, call.state.raster);
+    w.stage->batch().setInstructionBudget(in.budget);
+    bindResources(w.stage->batch(), call.fragmentUniforms, call.fragmentImages);
+  }
+  std::atomic<uint32_t> nextTile{0};
+  std::atomic<bool> failed{false};
+  auto work = [&](TileWorker& w) {
+    for (uint32_t tile; !failed && (tile = nextTile++) < rasterizer.tileCount();) {
+      shadeTile(fc, w, tile);
+      if (w.failedTile != ~0u) failed = true;
+    }
+  };
+  if (workers == 1) {
+    work(tileWorkers[0]);
+  } else {
+    std::vector<std::thread> threads;
+    for (unsigned i = 1; i < workers; ++i) threads.emplace_back(work, std::ref(tileWorkers[i]));
+    work(tileWorkers[0]);
+    for (std::thread& t : threads) t.join();
+  }
+  // Report the failure of the lowest tile, so the message does not depend on thread timing.
+  const TileWorker* first = nullptr;
+  for (const TileWorker& w : tileWorkers) {
+    result.stats.fragmentsShaded += w.stats.fragmentsShaded;
+    result.stats.fragmentsWritten += w.stats.fragmentsWritten;
+    if (w.failedTile != ~0u && (!first || w.failedTile < first->failedTile)) first = &w;
+  }
+  if (first) {
+    result.ok = false;
+    result.error = first->error;
+  }
+}
+
 }  // namespace
 
 Renderer::Renderer(unsigned threads) : threads_(std::max(1u, threads)), scratch_(std::make_unique<Scratch>()) {}
@@ -285,45 +341,7 @@ DrawResult Renderer::draw(const DrawCall& call, Framebuffer& framebuffer) {
   noPerspective.restore(s.records, shadeCount);
   result.stats.trianglesRasterized = s.triangles.size();
   // Rasterization and the fragment stage, tile by tile.
-  Rasterizer rasterizer(framebuffer.width(), framebuffer.height());
-  rasterizer.binTriangles(s.triangles);
-  const interp::Module& fs = *program.fragment;
-  FragmentContext fc{call, rasterizer, s.triangles, s.records, layout.clip.stride(), framebuffer,
-                     call.state.depth.testEnable && !fs.writesFragDepth && !fs.usesDiscard, overdraw_};
-  const unsigned workers = std::min<unsigned>(threads_, std::max(1u, rasterizer.tileCount()));
-  std::vector<TileWorker> tileWorkers(workers);
-  for (TileWorker& w : tileWorkers) {
-    w.stage = std::make_unique<FragmentStage>(program.fragment, layout, program.link, call.state.raster);
-    w.stage->batch().setInstructionBudget(budget_);
-    bindResources(w.stage->batch(), call.fragmentUniforms, call.fragmentImages);
-  }
-  std::atomic<uint32_t> nextTile{0};
-  std::atomic<bool> failed{false};
-  auto work = [&](TileWorker& w) {
-    for (uint32_t tile; !failed && (tile = nextTile++) < rasterizer.tileCount();) {
-      shadeTile(fc, w, tile);
-      if (w.failedTile != ~0u) failed = true;
-    }
-  };
-  if (workers == 1) {
-    work(tileWorkers[0]);
-  } else {
-    std::vector<std::thread> threads;
-    for (unsigned i = 1; i < workers; ++i) threads.emplace_back(work, std::ref(tileWorkers[i]));
-    work(tileWorkers[0]);
-    for (std::thread& t : threads) t.join();
-  }
-  // Report the failure of the lowest tile, so the message does not depend on thread timing.
-  const TileWorker* first = nullptr;
-  for (const TileWorker& w : tileWorkers) {
-    result.stats.fragmentsShaded += w.stats.fragmentsShaded;
-    result.stats.fragmentsWritten += w.stats.fragmentsWritten;
-    if (w.failedTile != ~0u && (!first || w.failedTile < first->failedTile)) first = &w;
-  }
-  if (first) {
-    result.ok = false;
-    result.error = first->error;
-  }
+  shadeFragments({call, program, layout, s, framebuffer, threads_, budget_, overdraw_}, result);
   return result;
 }
 
