@@ -27,6 +27,7 @@ class ModuleDecoder {
   // decode_types.cpp
   void decodeTypeOrConstant(const RawInstruction& ri);
   void decodeType(const RawInstruction& ri);
+  void decodeImageType(const RawInstruction& ri, Type& t);
   void decodeConstant(const RawInstruction& ri);
   void finishStruct(uint32_t id);
 

@@ -112,20 +112,7 @@ void ModuleDecoder::decodeType(const RawInstruction& ri) {
       break;
     case spv::OpTypeFunction: t.kind = TypeKind::Function; break;
     case spv::OpTypeImage:
-      t.kind = TypeKind::Image; t.words = 1;
-      t.element = ri.operand(2);
-      t.scalar = m.types[ri.operand(2)].scalar;
-      switch (ri.operand(3)) {
-        case spv::Dim1D: t.dim = ImageDim::Dim1D; break;
-        case spv::Dim2D: t.dim = ImageDim::Dim2D; break;
-        case spv::Dim3D: t.dim = ImageDim::Dim3D; break;
-        case spv::DimCube: t.dim = ImageDim::Cube; break;
-        case spv::DimRect: t.dim = ImageDim::Rect; break;
-        default: d_.refuse(ri, "this image dimensionality is not implemented"); return;
-      }
-      t.depthImage = ri.operand(4) == 1;
-      t.arrayed = ri.operand(5) != 0;
-      t.multisampled = ri.operand(6) != 0;
+      decodeImageType(ri, t);
       break;
     case spv::OpTypeSampler: t.kind = TypeKind::Sampler; t.words = 1; break;
     case spv::OpTypeSampledImage: {
@@ -138,6 +125,24 @@ void ModuleDecoder::decodeType(const RawInstruction& ri) {
     default:
       d_.refuse(ri, std::string(opcodeName(ri.op)) + " is not implemented");
   }
+}
+
+void ModuleDecoder::decodeImageType(const RawInstruction& ri, Type& t) {
+  t.kind = TypeKind::Image;
+  t.words = 1;  // a handle: the image table slot
+  t.element = ri.operand(2);
+  t.scalar = d_.module().types[ri.operand(2)].scalar;
+  switch (ri.operand(3)) {
+    case spv::Dim1D: t.dim = ImageDim::Dim1D; break;
+    case spv::Dim2D: t.dim = ImageDim::Dim2D; break;
+    case spv::Dim3D: t.dim = ImageDim::Dim3D; break;
+    case spv::DimCube: t.dim = ImageDim::Cube; break;
+    case spv::DimRect: t.dim = ImageDim::Rect; break;
+    default: d_.refuse(ri, "this image dimensionality is not implemented"); return;
+  }
+  t.depthImage = ri.operand(4) == 1;
+  t.arrayed = ri.operand(5) != 0;
+  t.multisampled = ri.operand(6) != 0;
 }
 
 void ModuleDecoder::finishStruct(uint32_t id) {

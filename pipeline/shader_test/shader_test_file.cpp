@@ -84,6 +84,21 @@ std::optional<ParseError> parseVertexHeader(const std::string& line, int number,
   return std::nullopt;
 }
 
+// One [vertex data] row: decimal or hex (0x...) numbers separated by blanks.
+std::optional<std::string> parseVertexRow(const std::string& content, std::vector<double>& values) {
+  std::istringstream row(content);
+  for (std::string w; row >> w;) {
+    char* end = nullptr;
+    double v = std::strtod(w.c_str(), &end);
+    if (*end) {
+      if (w.size() > 2 && w[0] == '0' && (w[1] == 'x' || w[1] == 'X')) v = double(std::strtoull(w.c_str(), nullptr, 16));
+      else return "vertex data value '" + w + "' is not a number";
+    }
+    values.push_back(v);
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 int ShaderTestFile::glslVersion() const {
@@ -164,17 +179,8 @@ ParseResult parseShaderTest(const std::string& path, const std::string& text) {
           headerSeen = true;
           break;
         }
-        std::istringstream row(content);
         std::vector<double> values;
-        for (std::string w; row >> w;) {
-          char* end = nullptr;
-          double v = std::strtod(w.c_str(), &end);
-          if (*end) {
-            if (w.size() > 2 && w[0] == '0' && (w[1] == 'x' || w[1] == 'X')) v = double(std::strtoull(w.c_str(), nullptr, 16));
-            else return fail(number, "vertex data value '" + w + "' is not a number");
-          }
-          values.push_back(v);
-        }
+        if (auto e = parseVertexRow(content, values)) return fail(number, *e);
         file.vertexData->rows.push_back(values);
         break;
       }
