@@ -12,26 +12,16 @@
 #include <glm/vec3.hpp>
 
 #include "pipeline/image_io.hpp"
+#include "tests/support/run_command.hpp"
 
 namespace pipette::cli::test {
 
-struct CliRun {
-  int status = -1;
-  std::string out;  // stdout and stderr together
-};
+using CliRun = pipette::test::CommandRun;  // stdout and stderr together
 
 // Runs `pipette ARGS` from the repository root.
 inline CliRun runPipette(const std::string& args) {
-  std::string command = std::string("cd ") + PIPETTE_SOURCE_DIR + " && " + PIPETTE_BINARY + " " + args + " 2>&1";
-  CliRun r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
-  int status = pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return pipette::test::runCommand(std::string("cd ") + PIPETTE_SOURCE_DIR + " && " + PIPETTE_BINARY + " " + args +
+                                   " 2>&1");
 }
 
 inline std::string tempPath(const std::string& name) { return testing::TempDir() + "pipette_cli_" + name; }

@@ -7,25 +7,16 @@
 #include <fstream>
 #include <string>
 
+#include "tests/support/run_command.hpp"
+
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string out;  // stdout and stderr, stderr marked by the redirection order
-};
+using CliRun = pipette::test::CommandRun;
 
+// stdout and stderr together, or with stderrOnly the diagnostics alone.
 CliRun run(const std::string& args, bool stderrOnly = false) {
-  std::string command = std::string("cd ") + PIPETTE_SOURCE_DIR + " && " + PIPETTE_COMPILE_CLI + " " + args +
-                        (stderrOnly ? " 2>&1 >/dev/null" : " 2>&1");
-  CliRun r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
-  int status = pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return pipette::test::runCommand(std::string("cd ") + PIPETTE_SOURCE_DIR + " && " + PIPETTE_COMPILE_CLI + " " + args +
+                                   (stderrOnly ? " 2>&1 >/dev/null" : " 2>&1"));
 }
 
 std::string writeTemp(const std::string& name, const std::string& text) {
