@@ -35,10 +35,15 @@ PIPETTE_F1(Sqrt, std::sqrt(x))
 PIPETTE_F1(InverseSqrt, 1.0f / std::sqrt(x))
 // GLSL leaves min/max with a NaN operand undefined; like llvmpipe (and what piglit's NaN
 // tests expect), they return the other operand, as IEEE minNum/maxNum do.
-PIPETTE_F2(FMin, std::fmin(x, y))
-PIPETTE_F2(FMax, std::fmax(x, y))
+// Written as selects rather than std::fmin/fmax, which GCC does not inline (they are libm
+// calls per lane); a NaN x gives y, a NaN y gives x, as fmin/fmax do.
+PIPETTE_F2(FMin, (y < x || x != x) ? y : x)
+PIPETTE_F2(FMax, (x < y || x != x) ? y : x)
 PIPETTE_F2(Step, y < x ? 0.0f : 1.0f)  // step(edge = x, value = y)
-PIPETTE_F3(FClamp, std::fmin(std::fmax(x, y), z))  // a NaN x clamps to minVal
+PIPETTE_F3(FClamp, ([](float v, float lo, float hi) {  // fmin(fmax(v, lo), hi): a NaN v clamps to lo
+             float m = (v < lo || v != v) ? lo : v;
+             return (hi < m || m != m) ? hi : m;
+           }(x, y, z)))
 PIPETTE_F3(FMix, x * (1.0f - z) + y * z)
 PIPETTE_F3(Fma, std::fma(x, y, z))
 PIPETTE_F3(SmoothStep, ([](float e0, float e1, float v) {

@@ -23,12 +23,30 @@ inline float difference(const float* v, uint32_t l) {
   return v[column + 2] - v[column];
 }
 
+// difference() for all lanes of one component, a quad at a time: the same subtractions
+// without the per-lane index arithmetic, so the loop compiles to a few vector shuffles.
+template <Axis kAxis, bool kFine>
+inline void quadDifferences(const float* v, float* out) {
+  for (uint32_t q = 0; q < kLanes; q += 4) {
+    float d0, d1, d2, d3;
+    if (kAxis == Axis::X) {
+      d0 = d1 = v[q + 1] - v[q];
+      d2 = d3 = kFine ? v[q + 3] - v[q + 2] : d0;
+    } else {
+      d0 = d2 = v[q + 2] - v[q];
+      d1 = d3 = kFine ? v[q + 3] - v[q + 1] : d0;
+    }
+    out[q] = d0, out[q + 1] = d1, out[q + 2] = d2, out[q + 3] = d3;
+  }
+}
+
 template <Axis kAxis, bool kFine>
 void opDerivative(ExecState& s, const Instruction& in) {
   const float* a = s.creg<float>(in.a);
-  writeLanes<float>(s, in.result, in.n, [=](uint32_t c, uint32_t l) {
-    return difference<kAxis, kFine>(a + c * kLanes, l);
-  });
+  float d[4 * kLanes];  // derivatives apply to scalars and vectors: n <= 4
+  const uint32_t n = in.n < 4 ? in.n : 4;
+  for (uint32_t c = 0; c < n; ++c) quadDifferences<kAxis, kFine>(a + c * kLanes, d + c * kLanes);
+  writeLanes<float>(s, in.result, n, [&d](uint32_t c, uint32_t l) { return d[c * kLanes + l]; });
 }
 
 template <bool kFine>

@@ -87,18 +87,17 @@ void FragmentStage::bindVaryings(const VertexOutputLayout& layout, const fronten
 void FragmentStage::loadQuad(uint32_t slot, const SetupTriangle& t, const Quad& q, const QuadBarycentrics& b,
                              const float* records, uint32_t stride) {
   const uint32_t laneBase = slot * kQuadLanes;
+  const bool back = !t.frontFacing && twoSided_;
   for (const Varying& v : varyings_) {
-    float* dst = batch_.floats(v.memoryOffset) + laneBase;
-    int32_t offset = (!t.frontFacing && twoSided_ && v.back >= 0) ? v.back : v.front;
+    float* dst = batch_.floats(v.memoryOffset) + laneBase;  // component c at dst[c * kLanes]
+    int32_t offset = (back && v.back >= 0) ? v.back : v.front;
     if (offset < 0) {  // nothing feeds it: zeros (the linker reports real mismatches)
-      for (uint32_t c = 0; c < v.words; ++c)
-        for (uint32_t l = 0; l < kQuadLanes; ++l) dst[c * kLanes + l] = 0.0f;
+      for (uint32_t c = 0; c < v.words; ++c) storeF32x4(dst + c * kLanes, splat(0.0f));
       continue;
     }
     if (v.mode == InterpolationMode::Flat) {
       const float* provoking = records + size_t(t.provokingVertex) * stride + offset;
-      for (uint32_t c = 0; c < v.words; ++c)
-        for (uint32_t l = 0; l < kQuadLanes; ++l) dst[c * kLanes + l] = provoking[c];
+      for (uint32_t c = 0; c < v.words; ++c) storeF32x4(dst + c * kLanes, splat(provoking[c]));
       continue;
     }
     // a = w0 a0 + w1 a1 + w2 a2 with perspective-correct (smooth) or screen-linear weights,
@@ -110,17 +109,15 @@ void FragmentStage::loadQuad(uint32_t slot, const SetupTriangle& t, const Quad& 
     const float* a2 = records + size_t(t.vertex[2]) * stride + offset;
     for (uint32_t c = 0; c < v.words; ++c) {
       const float base = a0[c], d1 = a1[c] - base, d2 = a2[c] - base;
-      for (uint32_t l = 0; l < kQuadLanes; ++l) dst[c * kLanes + l] = base + w[1][l] * d1 + w[2][l] * d2;
+      storeF32x4(dst + c * kLanes, splat(base) + w[1] * splat(d1) + w[2] * splat(d2));
     }
   }
   if (fragCoord_) {  // GL window coordinates: pixel centres, y up from the bottom row
-    float* dst = batch_.floats(fragCoord_->memoryOffset);
-    for (uint32_t l = 0; l < kQuadLanes; ++l) {
-      dst[0 * kLanes + laneBase + l] = float(quadLaneX(q.x, l)) + 0.5f;
-      dst[1 * kLanes + laneBase + l] = float(quadLaneY(q.y, l)) + 0.5f;
-      dst[2 * kLanes + laneBase + l] = b.z[l];
-      dst[3 * kLanes + laneBase + l] = b.oneOverW[l];
-    }
+    float* dst = batch_.floats(fragCoord_->memoryOffset) + laneBase;
+    storeF32x4(dst + 0 * kLanes, splat(float(q.x)) + kQuadLaneOffsetX + splat(0.5f));
+    storeF32x4(dst + 1 * kLanes, splat(float(q.y)) + kQuadLaneOffsetY + splat(0.5f));
+    storeF32x4(dst + 2 * kLanes, b.z);
+    storeF32x4(dst + 3 * kLanes, b.oneOverW);
   }
   if (frontFacing_) {
     uint32_t* dst = batch_.words(frontFacing_->memoryOffset);

@@ -35,6 +35,7 @@ class FragmentStage {
   interp::RunResult run(uint32_t slots, const std::array<uint8_t, interp::kQuadsPerBatch>& coverage);
 
   bool discarded(uint32_t lane) const { return interp::laneIn(batch_.discardedLanes(), lane); }
+  interp::LaneMask discardedLanes() const { return batch_.discardedLanes(); }
   // Colour output for location `location` (0 .. 7), or nullopt when the shader has none.
   bool hasColorOutput(uint32_t location) const {
     return location < colorSlots_.size() && colorSlots_[location].variable;
@@ -53,6 +54,8 @@ class FragmentStage {
   }
   bool writesDepth() const { return fragDepth_ != nullptr; }
   float depth(uint32_t lane) const;
+  // gl_FragDepth of the four lanes of quad slot `slot` (writesDepth() only).
+  f32x4 depthQuad(uint32_t slot) const { return loadF32x4(batch_.floats(fragDepth_->memoryOffset) + slot * kQuadLanes); }
   uint32_t colorLocations() const { return static_cast<uint32_t>(colorSlots_.size()); }
 
  private:

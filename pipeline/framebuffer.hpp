@@ -72,6 +72,7 @@ class DepthBuffer {
   void clear(float depth);
   float load(uint32_t x, uint32_t y) const { return depth_[size_t(y) * width_ + x]; }
   void store(uint32_t x, uint32_t y, float depth) { depth_[size_t(y) * width_ + x] = depth; }
+  float* row(uint32_t y) { return depth_.data() + size_t(y) * width_; }
   std::span<const float> values() const { return depth_; }
 
  private:

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 
+#include "pipeline/quad_simd.hpp"
 #include "pipeline/triangle_setup.hpp"
 
 namespace pipette::pipeline {
@@ -19,35 +20,33 @@ enum class InterpolationMode : uint8_t { Smooth, NoPerspective, Flat };
 
 // Per lane, whether covered or not (helper lanes need values too, for derivatives).
 struct QuadBarycentrics {
-  std::array<std::array<float, kQuadLanes>, 3> linear{};       // screen-space barycentrics
-  std::array<std::array<float, kQuadLanes>, 3> perspective{};  // perspective-correct barycentrics
-  std::array<float, kQuadLanes> z{};         // gl_FragCoord.z
-  std::array<float, kQuadLanes> oneOverW{};  // gl_FragCoord.w = 1 / w_clip
+  std::array<f32x4, 3> linear;       // screen-space barycentrics
+  std::array<f32x4, 3> perspective;  // perspective-correct barycentrics
+  f32x4 z;         // gl_FragCoord.z
+  f32x4 oneOverW;  // gl_FragCoord.w = 1 / w_clip
 };
 
 inline float evaluatePlane(const PlaneEquation& p, float dx, float dy) { return p.value + p.dx * dx + p.dy * dy; }
+inline f32x4 evaluatePlane(const PlaneEquation& p, f32x4 dx, f32x4 dy) {
+  return splat(p.value) + splat(p.dx) * dx + splat(p.dy) * dy;
+}
 
-// Evaluates at the pixel centres (x + 1/2, y + 1/2) of the quad at (quadX, quadY).
-// Inline, like interpolateVaryings: both run for every quad.
+// Evaluates at the pixel centres (x + 1/2, y + 1/2) of the quad at (quadX, quadY), the four
+// lanes at once. Inline: it runs for every quad.
 inline void evaluateQuad(const SetupTriangle& t, int32_t quadX, int32_t quadY, QuadBarycentrics& out) {
-  for (uint32_t lane = 0; lane < kQuadLanes; ++lane) {
-    // Offsets from the reference vertex are small, which keeps the float planes precise.
-    float dx = float(quadLaneX(quadX, lane)) + 0.5f - t.refX;
-    float dy = float(quadLaneY(quadY, lane)) + 0.5f - t.refY;
-    float l1 = evaluatePlane(t.lambda1, dx, dy), l2 = evaluatePlane(t.lambda2, dx, dy);
-    float l0 = 1.0f - l1 - l2;
-    out.linear[0][lane] = l0;
-    out.linear[1][lane] = l1;
-    out.linear[2][lane] = l2;
-    float q0 = l0 * t.vertexOneOverW[0], q1 = l1 * t.vertexOneOverW[1], q2 = l2 * t.vertexOneOverW[2];
-    float sum = q0 + q1 + q2;  // the 1/w plane, from the same barycentrics
-    float inv = sum != 0.0f ? 1.0f / sum : 0.0f;
-    out.perspective[0][lane] = q0 * inv;
-    out.perspective[1][lane] = q1 * inv;
-    out.perspective[2][lane] = q2 * inv;
-    out.z[lane] = evaluatePlane(t.z, dx, dy);
-    out.oneOverW[lane] = sum;
-  }
+  // Offsets from the reference vertex are small, which keeps the float planes precise.
+  f32x4 dx = (splat(float(quadX)) + kQuadLaneOffsetX) + splat(0.5f) - splat(t.refX);
+  f32x4 dy = (splat(float(quadY)) + kQuadLaneOffsetY) + splat(0.5f) - splat(t.refY);
+  f32x4 l1 = evaluatePlane(t.lambda1, dx, dy), l2 = evaluatePlane(t.lambda2, dx, dy);
+  f32x4 l0 = splat(1.0f) - l1 - l2;
+  out.linear = {l0, l1, l2};
+  f32x4 q0 = l0 * splat(t.vertexOneOverW[0]), q1 = l1 * splat(t.vertexOneOverW[1]);
+  f32x4 q2 = l2 * splat(t.vertexOneOverW[2]);
+  f32x4 sum = q0 + q1 + q2;  // the 1/w plane, from the same barycentrics
+  f32x4 inv = sum != splat(0.0f) ? splat(1.0f) / sum : splat(0.0f);
+  out.perspective = {q0 * inv, q1 * inv, q2 * inv};
+  out.z = evaluatePlane(t.z, dx, dy);
+  out.oneOverW = sum;
 }
 
 // Interpolates `count` components. v[i] points at the varyings of the triangle's vertex i

@@ -7,6 +7,7 @@
 #include <glm/vec4.hpp>
 
 #include "pipeline/framebuffer.hpp"
+#include "pipeline/quad_simd.hpp"
 #include "pipeline/state.hpp"
 
 namespace pipette::pipeline {
@@ -29,6 +30,10 @@ class OutputMerger {
   // buffer or with the test disabled; GL then leaves depth untouched. On a pass, writes z
   // when the write mask allows.
   bool testDepth(uint32_t x, uint32_t y, float z);
+  // testDepth on the four pixels of the quad at (x, y) (x, y even; lanes as quadLaneX/Y),
+  // for the lanes in `mask`; returns the lanes that pass. The lanes are distinct pixels, so
+  // testing them together is the same as testing them one after the other.
+  uint32_t testDepthQuad(int32_t x, int32_t y, f32x4 z, uint32_t mask);
   // The test alone, without writing (for early depth on a quad before deciding to shade).
   bool wouldPassDepth(uint32_t x, uint32_t y, float z) const;
 
@@ -40,6 +45,7 @@ class OutputMerger {
  private:
   const DrawState& state_;
   Framebuffer& framebuffer_;
+  bool depthTested_;  // the test is on and there is a depth buffer
 };
 
 }  // namespace pipette::pipeline

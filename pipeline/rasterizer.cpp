@@ -37,6 +37,8 @@ void Rasterizer::rasterizeTriangle(const SetupTriangle& t, uint32_t index, int32
     stepY[e] = int64_t(t.edges[e].b) * kSubPixelScale;
     row[e] = t.edges[e].at(int64_t(qx0) * kSubPixelScale + half, int64_t(qy0) * kSubPixelScale + half);
   }
+  int64_t worst[3];  // an edge's smallest lane offset: min over {0, stepX, stepY, stepX + stepY}
+  for (int e = 0; e < 3; ++e) worst[e] = std::min<int64_t>(stepX[e], 0) + std::min<int64_t>(stepY[e], 0);
   const int32_t lastQuad = (x1 - qx0) / 2;
   for (int32_t qy = qy0; qy <= y1; qy += 2) {
     // Each edge is linear along the row, so the quads that can hold coverage form one
@@ -52,8 +54,16 @@ void Rasterizer::rasterizeTriangle(const SetupTriangle& t, uint32_t index, int32
       else last = -1;
     }
     int64_t e0 = row[0] + first * 2 * stepX[0], e1 = row[1] + first * 2 * stepX[1], e2 = row[2] + first * 2 * stepX[2];
+    const bool rowInBox = qy >= y0 && qy + 1 <= y1;
     for (int32_t qx = qx0 + int32_t(2 * first); qx <= qx0 + int32_t(2 * last); qx += 2) {
       uint8_t coverage = 0;
+      // Most quads of a large triangle are wholly inside: when every edge's smallest value over
+      // the four lanes is >= 0 and the quad is inside the box, all four lanes are covered.
+      if (rowInBox && qx >= x0 && qx + 1 <= x1 && e0 + worst[0] >= 0 && e1 + worst[1] >= 0 && e2 + worst[2] >= 0) {
+        out.push_back({qx, qy, index, 0xF});
+        e0 += 2 * stepX[0], e1 += 2 * stepX[1], e2 += 2 * stepX[2];
+        continue;
+      }
       for (uint32_t lane = 0; lane < 4; ++lane) {
         int64_t ox = lane & 1u, oy = lane >> 1;
         int32_t px = qx + int32_t(ox), py = qy + int32_t(oy);

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
+#include <cstring>
 #include <thread>
 
 #include "pipeline/clip_vertex.hpp"
@@ -150,24 +152,33 @@ struct FragmentContext {
   std::vector<uint32_t>* overdraw;
 };
 
+// Four RGBA8 pixels (lanes of quad slot `slot`) of a float vec4 output stored [component][lane],
+// as little-endian words whose bytes are R, G, B, A (toUnorm8 per channel).
+u32x4 packRgba8(const float* output, uint32_t slot) {
+  static_assert(std::endian::native == std::endian::little, "RGBA8 words are stored as bytes R, G, B, A");
+  u32x4 packed = {0, 0, 0, 0};
+  for (uint32_t ch = 0; ch < 4; ++ch) {
+    i32x4 bytes = toUnorm8x4(loadF32x4(output + ch * interp::kLanes + slot * kQuadLanes));
+    packed |= __builtin_convertvector(bytes, u32x4) << (8u * ch);
+  }
+  return packed;
+}
+
 // Shades up to kQuadsPerBatch quads and merges their fragments in order.
 bool shadeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger, const Quad* quads, uint32_t count) {
   FragmentStage& stage = *w.stage;
   std::array<uint8_t, interp::kQuadsPerBatch> coverage{};
-  std::array<QuadBarycentrics, interp::kQuadsPerBatch> bary;
-  std::array<const Quad*, interp::kQuadsPerBatch> loaded{};
+  std::array<QuadBarycentrics, interp::kQuadsPerBatch> bary;  // filled for slots < `slots`
+  std::array<const Quad*, interp::kQuadsPerBatch> loaded;
   uint32_t slots = 0;
   for (uint32_t i = 0; i < count; ++i) {
     const Quad& q = quads[i];
     const SetupTriangle& t = c.triangles[q.triangle];
     evaluateQuad(t, q.x, q.y, bary[slots]);
-    uint8_t mask = q.coverage;
-    if (c.earlyDepth)  // the shader cannot change the outcome: test (and write) before shading
-      for (uint32_t l = 0; l < kQuadLanes; ++l)
-        if ((mask >> l) & 1u && !merger.testDepth(quadLaneX(q.x, l), quadLaneY(q.y, l), bary[slots].z[l]))
-          mask &= ~(1u << l);
+    // Early depth: the shader cannot change the outcome, so test (and write) before shading.
+    uint32_t mask = c.earlyDepth ? merger.testDepthQuad(q.x, q.y, bary[slots].z, q.coverage) : q.coverage;
     if (!mask) continue;
-    coverage[slots] = mask;
+    coverage[slots] = uint8_t(mask);
     loaded[slots] = &q;
     stage.loadQuad(slots, t, q, bary[slots], c.records.data(), c.stride);
     ++slots;
@@ -187,25 +198,30 @@ bool shadeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger, c
         c.framebuffer.colorTarget(t).isUnorm())
       plain[t] = stage.colorFloats(t);
   }
-  for (uint32_t s = 0; s < slots; ++s)
-    for (uint32_t l = 0; l < kQuadLanes; ++l) {
-      if (!((coverage[s] >> l) & 1u)) continue;
-      const uint32_t lane = s * kQuadLanes + l;
-      const uint32_t x = quadLaneX(loaded[s]->x, l), y = quadLaneY(loaded[s]->y, l);
-      ++w.stats.fragmentsShaded;
-      if (c.overdraw) ++(*c.overdraw)[size_t(y) * c.framebuffer.width() + x];
-      if (stage.discarded(lane)) continue;
-      if (!c.earlyDepth && !merger.testDepth(x, y, stage.writesDepth() ? stage.depth(lane) : bary[s].z[l])) continue;
-      ++w.stats.fragmentsWritten;
-      for (uint32_t target = 0; target < targets; ++target) {
-        if (const float* f = plain[target]) {
-          uint8_t* px = c.framebuffer.colorTarget(target).rgba8At(x, y);
-          for (uint32_t ch = 0; ch < 4; ++ch) px[ch] = toUnorm8(f[ch * interp::kLanes + lane]);
-        } else if (stage.hasColorOutput(target)) {
-          merger.writeColor(target, x, y, stage.color(target, lane));
-        }
+  const interp::LaneMask discarded = stage.discardedLanes();
+  for (uint32_t s = 0; s < slots; ++s) {
+    const Quad& q = *loaded[s];
+    w.stats.fragmentsShaded += uint32_t(std::popcount(coverage[s]));
+    if (c.overdraw)
+      for (uint32_t l = 0; l < kQuadLanes; ++l)
+        if ((coverage[s] >> l) & 1u) ++(*c.overdraw)[size_t(quadLaneY(q.y, l)) * c.framebuffer.width() + quadLaneX(q.x, l)];
+    uint32_t live = coverage[s] & ~(discarded >> (s * kQuadLanes)) & 0xFu;
+    if (!c.earlyDepth) live = merger.testDepthQuad(q.x, q.y, stage.writesDepth() ? stage.depthQuad(s) : bary[s].z, live);
+    if (!live) continue;
+    w.stats.fragmentsWritten += uint32_t(std::popcount(live));
+    for (uint32_t target = 0; target < targets; ++target) {
+      if (const float* f = plain[target]) {
+        const u32x4 packed = packRgba8(f, s);
+        ColorTarget& ct = c.framebuffer.colorTarget(target);
+        for (uint32_t l = 0; l < kQuadLanes; ++l)
+          if ((live >> l) & 1u) std::memcpy(ct.rgba8At(quadLaneX(q.x, l), quadLaneY(q.y, l)), &packed[l], 4);
+      } else if (stage.hasColorOutput(target)) {
+        for (uint32_t l = 0; l < kQuadLanes; ++l)
+          if ((live >> l) & 1u)
+            merger.writeColor(target, quadLaneX(q.x, l), quadLaneY(q.y, l), stage.color(target, s * kQuadLanes + l));
       }
     }
+  }
   return true;
 }
 

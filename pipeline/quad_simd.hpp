@@ -1,0 +1,42 @@
+// Four-lane vectors for the per-quad work around the interpreter (barycentrics, varyings,
+// depth, colour conversion). A 2x2 quad is exactly one 128-bit vector of floats, so GCC's
+// vector extensions give SSE/AVX code without intrinsics and with the same arithmetic, lane
+// for lane, as the scalar expressions they replace (the operations are element-wise IEEE).
+#pragma once
+#include <cstdint>
+#include <cstring>
+
+namespace pipette::pipeline {
+
+using f32x4 = float __attribute__((vector_size(16)));
+using i32x4 = int32_t __attribute__((vector_size(16)));
+using u32x4 = uint32_t __attribute__((vector_size(16)));
+
+inline f32x4 splat(float v) { return f32x4{v, v, v, v}; }
+
+inline f32x4 loadF32x4(const float* p) {
+  f32x4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void storeF32x4(float* p, f32x4 v) { std::memcpy(p, &v, sizeof v); }
+
+// Lane offsets of a quad's pixels from its origin: lane 0 (0,0), 1 (1,0), 2 (0,1), 3 (1,1).
+inline constexpr f32x4 kQuadLaneOffsetX = {0.0f, 1.0f, 0.0f, 1.0f};
+inline constexpr f32x4 kQuadLaneOffsetY = {0.0f, 0.0f, 1.0f, 1.0f};
+
+// Bit l of the result is set when lane l of the comparison result `m` is true (all ones).
+inline uint32_t laneBits(i32x4 m) {
+  return (uint32_t(m[0]) & 1u) | (uint32_t(m[1]) & 2u) | (uint32_t(m[2]) & 4u) | (uint32_t(m[3]) & 8u);
+}
+
+// toUnorm8 (framebuffer.hpp) on four values: 0 for NaN and v <= 0, 255 for v >= 1, else
+// trunc(v * 255 + 0.5). Clamping first gives the same bytes: 1 * 255 + 0.5 truncates to 255.
+inline i32x4 toUnorm8x4(f32x4 v) {
+  f32x4 zero = splat(0.0f), one = splat(1.0f);
+  f32x4 c = v > zero ? v : zero;  // NaN compares false: 0
+  c = c < one ? c : one;
+  return __builtin_convertvector(c * splat(255.0f) + splat(0.5f), i32x4);
+}
+
+}  // namespace pipette::pipeline
