@@ -1,8 +1,11 @@
 // The overloads follow GLSL 1.20 section 8.7: texture<D>[Proj][Lod] and shadow<D>[Proj][Lod],
-// with the optional bias on the non-Lod forms; shadow results are vec4(r, r, r, 1).
+// with the optional bias on the non-Lod forms; shadow results are vec4(r, r, r, 1), or spread
+// by the depth mode passed as a last argument (shadow_depth_mode.hpp).
 #include "frontend/legacy_texture_wrappers.hpp"
 
 #include <vector>
+
+#include "frontend/shadow_depth_mode.hpp"
 
 namespace pipette::frontend {
 
@@ -41,11 +44,13 @@ bool parseName(std::string_view name, LookupShape& shape) {
 
 }  // namespace
 
-std::string legacyTextureWrappers(std::string_view name) {
+std::string legacyTextureWrappers(std::string_view name, bool depthModeArgument) {
   LookupShape shape;
   if (!parseName(name, shape)) return {};
+  depthModeArgument = depthModeArgument && shape.shadow;
   std::string out;
-  std::string result = shape.shadow ? "vec4(vec3(r), 1.0)" : "r";
+  std::string result = depthModeArgument ? depthModeResult("r", "mode") : shape.shadow ? "vec4(vec3(r), 1.0)" : "r";
+  std::string modeParameter = depthModeArgument ? ", highp int mode" : "";
   std::string resultType = shape.shadow ? "highp float" : "highp vec4";
   for (const std::string& coord : shape.coordinates) {
     std::vector<std::string> extras = shape.lod ? std::vector<std::string>{", highp float lod"}
@@ -53,7 +58,7 @@ std::string legacyTextureWrappers(std::string_view name) {
     for (const std::string& extra : extras) {
       std::string extraArg = extra.empty() ? "" : shape.lod ? ", lod" : ", bias";
       out += "highp vec4 pipette_" + std::string(name) + "(highp " + shape.sampler + " s, highp " + coord + " p" +
-             extra + ") { " + resultType + " r = " + shape.core + "(s, p" + extraArg + "); return " + result + "; }\n";
+             extra + modeParameter + ") { " + resultType + " r = " + shape.core + "(s, p" + extraArg + "); return " + result + "; }\n";
     }
   }
   return out;

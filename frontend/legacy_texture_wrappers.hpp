@@ -9,7 +9,8 @@
 namespace pipette::frontend {
 
 // Overloads of `pipette_<name>` that call the core lookup; empty for a name that is not a
-// legacy texture function.
-std::string legacyTextureWrappers(std::string_view name);
+// legacy texture function. With `depthModeArgument` a shadow lookup's overloads take a last
+// `int mode` (a DepthModeCode) that decides how the comparison result fills the vec4.
+std::string legacyTextureWrappers(std::string_view name, bool depthModeArgument = false);
 
 }  // namespace pipette::frontend

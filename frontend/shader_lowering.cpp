@@ -9,6 +9,7 @@
 #include "frontend/glsl_tokens.hpp"
 #include "frontend/legacy_builtins.hpp"
 #include "frontend/legacy_texture_wrappers.hpp"
+#include "frontend/shadow_depth_mode.hpp"
 
 namespace pipette::frontend {
 
@@ -22,9 +23,8 @@ struct UsageScan {
   std::set<std::string, std::less<>> usedAsNames;
 };
 
-UsageScan scanUsage(std::string_view text) {
+UsageScan scanUsage(const std::vector<GlslToken>& tokens) {
   UsageScan scan;
-  std::vector<GlslToken> tokens = tokenizeGlsl(text);
   for (size_t i = 0; i < tokens.size(); ++i) {
     if (tokens[i].kind != GlslToken::Kind::Identifier) continue;
     scan.identifiers.emplace(tokens[i].text);
@@ -136,17 +136,24 @@ LoweringPlan planLowering(const VersionDirective& version, ShaderStage stage, st
     plan.forceVersion = true, plan.version = std::max(330, version.number), plan.es = false;
   }
   if (plan.forceVersion && version.present) plan.commentOutLine = version.line;
-  UsageScan scan = scanUsage(text);
+  std::vector<GlslToken> tokens = tokenizeGlsl(text);
+  UsageScan scan = scanUsage(tokens);
+  DepthModeLookups depthModes = findDepthModeLookups(tokens);
   std::set<const LegacyBuiltin*> used;
   for (const LegacyBuiltin& b : legacyBuiltins())
     if (scan.identifiers.count(b.glName) && legacyRole(b, stage) != LegacyRole::None) addWithNeeds(b, used);
   addKeywordMacros(scan, stage, plan.preamble);
   bool wrapTextures = plan.forceVersion && textureIsIdentifier(scan, version);
+  plan.preamble += depthModeDeclarations(depthModes);
   for (const LegacyBuiltin& b : legacyBuiltins()) {
     if (!used.count(&b)) continue;
     bool wrap = wrapTextures || b.glName.starts_with("shadow");
-    std::string wrappers = wrap ? legacyTextureWrappers(b.glName) : "";
-    if (!wrappers.empty())
+    auto depthMode = depthModes.arity.find(b.glName);
+    bool withMode = depthMode != depthModes.arity.end();
+    std::string wrappers = wrap ? legacyTextureWrappers(b.glName, withMode) : "";
+    if (!wrappers.empty() && withMode)
+      plan.preamble += wrappers + depthModeMacro(b.glName, depthMode->second);
+    else if (!wrappers.empty())
       plan.preamble += wrappers + "#define " + std::string(b.glName) + " pipette_" + std::string(b.glName) + "\n";
     else
       plan.preamble += preambleEntry(b, legacyRole(b, stage), scan.redeclared.count(b.glName) > 0);

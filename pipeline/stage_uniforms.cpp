@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "frontend/closest_name.hpp"
+#include "frontend/shadow_depth_mode.hpp"
 #include "frontend/source_text.hpp"
 
 namespace pipette::pipeline {
@@ -110,7 +111,10 @@ void StageUniforms::reportUnfed(std::vector<fe::Diagnostic>& diagnostics, std::s
   for (const Block& b : blocks_)
     for (const fe::UniformVariable& u : b.leaves) {
       const std::string& n = u.displayName;
-      if (u.scalarKind == fe::ScalarKind::Opaque || fed_.count(n) || set_.count(n) || !reported.insert(n).second) continue;
+      // The frontend's hidden depth-mode uniforms stay 0 (luminance): render's textures are
+      // colour images, whose depth mode GL ignores.
+      if (u.scalarKind == fe::ScalarKind::Opaque || fe::isDepthModeUniform(u.name)) continue;
+      if (fed_.count(n) || set_.count(n) || !reported.insert(n).second) continue;
       std::string type = u.typeName + (u.arraySize ? "[" + std::to_string(u.arraySize) + "]" : "");
       auto it = wrongType_.find(n);
       std::string message =

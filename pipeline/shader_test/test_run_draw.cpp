@@ -1,8 +1,10 @@
 // TestRun's draws: [vertex data] columns as attribute streams, the current values of
 // fixed-function attributes with no array (gl_Color from `color`), samplers bound to the
-// texture units `uniform int` chose, and the DrawCall itself.
+// texture units `uniform int` chose (and the depth mode of shadow samplers' textures), and the
+// DrawCall itself.
 #include <algorithm>
 
+#include "frontend/shadow_depth_mode.hpp"
 #include "pipeline/shader_test/test_run.hpp"
 
 namespace pipette::shader_test {
@@ -61,6 +63,16 @@ AttributeStream columnStream(const VertexData& data, size_t column, uint32_t off
   return s;
 }
 
+frontend::DepthModeCode depthModeCode(pipeline::DepthTextureMode mode) {
+  switch (mode) {
+    case pipeline::DepthTextureMode::Luminance: return frontend::DepthModeCode::Luminance;
+    case pipeline::DepthTextureMode::Intensity: return frontend::DepthModeCode::Intensity;
+    case pipeline::DepthTextureMode::Alpha: return frontend::DepthModeCode::Alpha;
+    case pipeline::DepthTextureMode::Red: return frontend::DepthModeCode::Red;
+  }
+  return frontend::DepthModeCode::Luminance;
+}
+
 }  // namespace
 
 TestRun::Outcome TestRun::drawArrays(const TestCommand& c) {
@@ -117,20 +129,39 @@ void TestRun::addConstantAttributes(std::vector<AttributeStream>& streams, uint3
   }
 }
 
+const pipeline::Texture* TestRun::samplerTexture(const frontend::SamplerBinding& s, int element) const {
+  std::string name = s.arraySize ? s.displayName + "[" + std::to_string(element) + "]" : s.displayName;
+  int unit = uniforms_->samplerUnit(name);
+  if (s.arraySize && element == 0 && unit == 0) unit = uniforms_->samplerUnit(s.displayName);
+  return textures_.find(unit, imageDimOf(s.dimension), s.arrayed);
+}
+
 std::vector<pipeline::ImageBinding> TestRun::imageBindings(int stage) const {
   const frontend::Reflection& r = stage == 0 ? program_->vertexShader.reflection : program_->fragmentShader.reflection;
   std::vector<pipeline::ImageBinding> out;
+  for (const frontend::SamplerBinding& s : r.samplers)
+    for (int i = 0; i < std::max(1, s.arraySize); ++i)
+      if (const pipeline::Texture* t = samplerTexture(s, i)) out.push_back({uint32_t(s.set), uint32_t(s.binding), uint32_t(i), t});
+  return out;
+}
+
+// The GL_DEPTH_TEXTURE_MODE of the texture each shadow sampler reads goes into the hidden
+// uniform the frontend declared for it, where its shadow1D/shadow2D lowering reads it
+// (frontend/shadow_depth_mode.hpp); an unbound sampler reads luminance, GL's default.
+void TestRun::feedDepthModes(int stage) {
+  const frontend::Reflection& r = stage == 0 ? program_->vertexShader.reflection : program_->fragmentShader.reflection;
+  frontend::UniformData& block = uniforms_->block(stage);
   for (const frontend::SamplerBinding& s : r.samplers) {
-    const int elements = std::max(1, s.arraySize);
-    for (int i = 0; i < elements; ++i) {
-      std::string name = s.arraySize ? s.displayName + "[" + std::to_string(i) + "]" : s.displayName;
-      int unit = uniforms_->samplerUnit(name);
-      if (s.arraySize && i == 0 && unit == 0) unit = uniforms_->samplerUnit(s.displayName);
-      if (const pipeline::Texture* t = textures_.find(unit, imageDimOf(s.dimension), s.arrayed))
-        out.push_back({uint32_t(s.set), uint32_t(s.binding), uint32_t(i), t});
+    if (!s.shadow) continue;
+    const std::string uniform = frontend::depthModeUniformName(s.displayName);
+    for (int i = 0; i < std::max(1, s.arraySize); ++i) {
+      std::string name = s.arraySize ? uniform + "[" + std::to_string(i) + "]" : uniform;
+      if (!block.has(name)) continue;
+      const pipeline::Texture* t = samplerTexture(s, i);
+      int32_t code = int32_t(depthModeCode(t ? t->sampler().depthMode : pipeline::DepthTextureMode::Luminance));
+      block.set(name, std::span<const int32_t>(&code, 1));
     }
   }
-  return out;
 }
 
 TestRun::Outcome TestRun::draw(PrimitiveTopology topology, std::vector<AttributeStream> streams, uint32_t first,
@@ -155,7 +186,10 @@ TestRun::Outcome TestRun::draw(PrimitiveTopology topology, std::vector<Attribute
   call.state.depth.func = depthFunc_;
   call.state.raster.provokingVertex = provokingFirst_ ? pipeline::ProvokingVertex::First : pipeline::ProvokingVertex::Last;
   call.clipPlanes = legacy_.eyeClipPlanes();
-  for (int stage = 0; stage < 2; ++stage) legacy_.writeUniforms(uniforms_->block(stage));
+  for (int stage = 0; stage < 2; ++stage) {
+    legacy_.writeUniforms(uniforms_->block(stage));
+    feedDepthModes(stage);
+  }
   call.vertexUniforms = uniforms_->bindings(0);
   call.fragmentUniforms = uniforms_->bindings(1);
   call.vertexImages = imageBindings(0);
