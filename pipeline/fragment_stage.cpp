@@ -84,33 +84,48 @@ void FragmentStage::bindVaryings(const VertexOutputLayout& layout, const fronten
   }
 }
 
+void FragmentStage::computeCoefficients(const SetupTriangle& t, const float* records, uint32_t stride) {
+  coefficientsOf_ = &t;
+  coefficients_.clear();
+  constant_.clear();
+  const bool back = !t.frontFacing && twoSided_;
+  for (const Varying& v : varyings_) {
+    const int32_t offset = (back && v.back >= 0) ? v.back : v.front;
+    constant_.push_back(offset < 0 || v.mode == InterpolationMode::Flat);
+    for (uint32_t c = 0; c < v.words; ++c) {
+      if (offset < 0) {  // nothing feeds it: zeros (the linker reports real mismatches)
+        coefficients_.insert(coefficients_.end(), {0.0f, 0.0f, 0.0f});
+      } else if (v.mode == InterpolationMode::Flat) {
+        coefficients_.insert(coefficients_.end(), {records[size_t(t.provokingVertex) * stride + offset + c], 0.0f, 0.0f});
+      } else {
+        // a = w0 a0 + w1 a1 + w2 a2 with perspective-correct (smooth) or screen-linear weights,
+        // evaluated as a0 + w1 (a1 - a0) + w2 (a2 - a0) (w0 = 1 - w1 - w2) so that a varying
+        // equal at all three vertices is exactly that value, as in llvmpipe (piglit compares
+        // with ==).
+        const float a0 = records[size_t(t.vertex[0]) * stride + offset + c];
+        const float a1 = records[size_t(t.vertex[1]) * stride + offset + c];
+        const float a2 = records[size_t(t.vertex[2]) * stride + offset + c];
+        coefficients_.insert(coefficients_.end(), {a0, a1 - a0, a2 - a0});
+      }
+    }
+  }
+}
+
 void FragmentStage::loadQuad(uint32_t slot, const SetupTriangle& t, const Quad& q, const QuadBarycentrics& b,
                              const float* records, uint32_t stride) {
   const uint32_t laneBase = slot * kQuadLanes;
-  const bool back = !t.frontFacing && twoSided_;
-  for (const Varying& v : varyings_) {
+  if (&t != coefficientsOf_) computeCoefficients(t, records, stride);
+  const float* k = coefficients_.data();
+  for (size_t i = 0; i < varyings_.size(); ++i) {
+    const Varying& v = varyings_[i];
     float* dst = batch_.floats(v.memoryOffset) + laneBase;  // component c at dst[c * kLanes]
-    int32_t offset = (back && v.back >= 0) ? v.back : v.front;
-    if (offset < 0) {  // nothing feeds it: zeros (the linker reports real mismatches)
-      for (uint32_t c = 0; c < v.words; ++c) storeF32x4(dst + c * kLanes, splat(0.0f));
+    if (constant_[i]) {
+      for (uint32_t c = 0; c < v.words; ++c, k += 3) storeF32x4(dst + c * kLanes, splat(k[0]));
       continue;
     }
-    if (v.mode == InterpolationMode::Flat) {
-      const float* provoking = records + size_t(t.provokingVertex) * stride + offset;
-      for (uint32_t c = 0; c < v.words; ++c) storeF32x4(dst + c * kLanes, splat(provoking[c]));
-      continue;
-    }
-    // a = w0 a0 + w1 a1 + w2 a2 with perspective-correct (smooth) or screen-linear weights,
-    // evaluated as a0 + w1 (a1 - a0) + w2 (a2 - a0) (w0 = 1 - w1 - w2) so that a varying equal
-    // at all three vertices is exactly that value, as in llvmpipe (piglit compares with ==).
     const auto& w = v.mode == InterpolationMode::Smooth ? b.perspective : b.linear;
-    const float* a0 = records + size_t(t.vertex[0]) * stride + offset;
-    const float* a1 = records + size_t(t.vertex[1]) * stride + offset;
-    const float* a2 = records + size_t(t.vertex[2]) * stride + offset;
-    for (uint32_t c = 0; c < v.words; ++c) {
-      const float base = a0[c], d1 = a1[c] - base, d2 = a2[c] - base;
-      storeF32x4(dst + c * kLanes, splat(base) + w[1] * splat(d1) + w[2] * splat(d2));
-    }
+    for (uint32_t c = 0; c < v.words; ++c, k += 3)
+      storeF32x4(dst + c * kLanes, splat(k[0]) + w[1] * splat(k[1]) + w[2] * splat(k[2]));
   }
   if (fragCoord_) {  // GL window coordinates: pixel centres, y up from the bottom row
     float* dst = batch_.floats(fragCoord_->memoryOffset) + laneBase;

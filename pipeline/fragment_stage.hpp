@@ -67,10 +67,17 @@ class FragmentStage {
     InterpolationMode mode;
   };
   void bindVaryings(const VertexOutputLayout& layout, const frontend::LinkResult& link, const RasterState& raster);
+  // Per component of every varying, in order, of triangle t: {a0, a1 - a0, a2 - a0} to
+  // interpolate, {value, 0, 0} for flat and unfed ones. Quads of one triangle come in runs,
+  // so this is done once per run rather than once per quad.
+  void computeCoefficients(const SetupTriangle& t, const float* records, uint32_t stride);
 
   std::shared_ptr<const interp::Module> module_;
   interp::Batch batch_;
   std::vector<Varying> varyings_;
+  std::vector<float> coefficients_;  // computeCoefficients(): 3 floats per varying component
+  std::vector<uint8_t> constant_;     // per varying: flat or unfed, so {value, 0, 0}
+  const SetupTriangle* coefficientsOf_ = nullptr;
   bool twoSided_ = false;
   const interp::InterfaceVariable* fragCoord_ = nullptr;
   const interp::InterfaceVariable* frontFacing_ = nullptr;

@@ -92,44 +92,6 @@ bool OutputMerger::testDepth(uint32_t x, uint32_t y, float z) {
   return true;
 }
 
-uint32_t OutputMerger::testDepthQuad(int32_t x, int32_t y, f32x4 z, uint32_t mask) {
-  if (!depthTested_ || !mask) return mask;
-  DepthBuffer& buffer = framebuffer_.depthBuffer();
-  if (uint32_t(x) + 1 >= buffer.width() || uint32_t(y) + 1 >= buffer.height()) {
-    // The quad hangs over the top or right edge: its outside lanes have no pixel to read.
-    uint32_t pass = 0;
-    for (uint32_t l = 0; l < 4; ++l)
-      if ((mask >> l) & 1u && testDepth(uint32_t(x) + (l & 1u), uint32_t(y) + (l >> 1), z[l])) pass |= 1u << l;
-    return pass;
-  }
-  // std::clamp(z, 0, 1) lane-wise; like it, a NaN stays NaN (and then fails every test but
-  // NotEqual and Always, as the scalar comparison does).
-  z = z < splat(0.0f) ? splat(0.0f) : z;
-  z = splat(1.0f) < z ? splat(1.0f) : z;
-  float* row0 = buffer.row(uint32_t(y)) + x;
-  float* row1 = buffer.row(uint32_t(y) + 1) + x;
-  const f32x4 stored = {row0[0], row0[1], row1[0], row1[1]};
-  i32x4 pass;
-  switch (state_.depth.func) {
-    case CompareFunc::Never: pass = i32x4{0, 0, 0, 0}; break;
-    case CompareFunc::Less: pass = z < stored; break;
-    case CompareFunc::Equal: pass = z == stored; break;
-    case CompareFunc::LessEqual: pass = z <= stored; break;
-    case CompareFunc::Greater: pass = z > stored; break;
-    case CompareFunc::NotEqual: pass = z != stored; break;
-    case CompareFunc::GreaterEqual: pass = z >= stored; break;
-    default: pass = i32x4{-1, -1, -1, -1}; break;
-  }
-  const uint32_t passed = laneBits(pass) & mask;
-  if (state_.depth.writeMask) {
-    if (passed & 1u) row0[0] = z[0];
-    if (passed & 2u) row0[1] = z[1];
-    if (passed & 4u) row1[0] = z[2];
-    if (passed & 8u) row1[1] = z[3];
-  }
-  return passed;
-}
-
 void OutputMerger::writeColor(uint32_t target, uint32_t x, uint32_t y, const glm::vec4& color) {
   if (target >= framebuffer_.colorTargetCount() || target >= kMaxColorTargets) return;
   const ColorTargetState& ts = state_.targets[target];

@@ -3,6 +3,7 @@
 // clamping for unorm targets) and the colour write mask, applied to a Framebuffer.
 #pragma once
 #include <cstdint>
+#include <cstring>
 
 #include <glm/vec4.hpp>
 
@@ -47,5 +48,47 @@ class OutputMerger {
   Framebuffer& framebuffer_;
   bool depthTested_;  // the test is on and there is a depth buffer
 };
+
+// Inline: it runs for every quad.
+inline uint32_t OutputMerger::testDepthQuad(int32_t x, int32_t y, f32x4 z, uint32_t mask) {
+  if (!depthTested_ || !mask) return mask;
+  DepthBuffer& buffer = framebuffer_.depthBuffer();
+  if (uint32_t(x) + 1 >= buffer.width() || uint32_t(y) + 1 >= buffer.height()) {
+    // The quad hangs over the top or right edge: its outside lanes have no pixel to read.
+    uint32_t pass = 0;
+    for (uint32_t l = 0; l < 4; ++l)
+      if ((mask >> l) & 1u && testDepth(uint32_t(x) + (l & 1u), uint32_t(y) + (l >> 1), z[l])) pass |= 1u << l;
+    return pass;
+  }
+  // std::clamp(z, 0, 1) lane-wise; like it, a NaN stays NaN (and then fails every test but
+  // NotEqual and Always, as the scalar comparison does).
+  z = z < splat(0.0f) ? splat(0.0f) : z;
+  z = splat(1.0f) < z ? splat(1.0f) : z;
+  float* row0 = buffer.row(uint32_t(y)) + x;
+  float* row1 = buffer.row(uint32_t(y) + 1) + x;
+  float lanes[4];  // lanes 0, 1: row y; lanes 2, 3: row y + 1
+  std::memcpy(lanes, row0, 8);
+  std::memcpy(lanes + 2, row1, 8);
+  const f32x4 stored = loadF32x4(lanes);
+  i32x4 pass;
+  switch (state_.depth.func) {
+    case CompareFunc::Never: pass = i32x4{0, 0, 0, 0}; break;
+    case CompareFunc::Less: pass = z < stored; break;
+    case CompareFunc::Equal: pass = z == stored; break;
+    case CompareFunc::LessEqual: pass = z <= stored; break;
+    case CompareFunc::Greater: pass = z > stored; break;
+    case CompareFunc::NotEqual: pass = z != stored; break;
+    case CompareFunc::GreaterEqual: pass = z >= stored; break;
+    default: pass = i32x4{-1, -1, -1, -1}; break;
+  }
+  pass &= (i32x4{1, 2, 4, 8} & int32_t(mask)) != 0;
+  const uint32_t passed = laneBits(pass);
+  if (passed && state_.depth.writeMask) {  // rewrite both rows: the lanes that failed keep their value
+    storeF32x4(lanes, pass ? z : stored);
+    std::memcpy(row0, lanes, 8);
+    std::memcpy(row1, lanes + 2, 8);
+  }
+  return passed;
+}
 
 }  // namespace pipette::pipeline

@@ -27,7 +27,11 @@ inline constexpr f32x4 kQuadLaneOffsetY = {0.0f, 0.0f, 1.0f, 1.0f};
 
 // Bit l of the result is set when lane l of the comparison result `m` is true (all ones).
 inline uint32_t laneBits(i32x4 m) {
+#if defined(__SSE__)
+  return uint32_t(__builtin_ia32_movmskps(f32x4(m)));  // the sign bits, one instruction (a bit cast)
+#else
   return (uint32_t(m[0]) & 1u) | (uint32_t(m[1]) & 2u) | (uint32_t(m[2]) & 4u) | (uint32_t(m[3]) & 8u);
+#endif
 }
 
 // toUnorm8 (framebuffer.hpp) on four values: 0 for NaN and v <= 0, 255 for v >= 1, else

@@ -26,6 +26,22 @@ void Rasterizer::binTriangles(std::span<const SetupTriangle> triangles) {
   }
 }
 
+namespace {
+
+using i64x4 = int64_t __attribute__((vector_size(32)));
+
+// floor(a / b) for a >= 0, b > 0 through a double division (an integer one costs several
+// times more) corrected to the exact quotient: a and b are below 2^53, so the estimate is off
+// by at most one.
+int64_t floorDivide(int64_t a, int64_t b) {
+  int64_t q = int64_t(double(a) / double(b));
+  if (q * b > a) --q;
+  else if ((q + 1) * b <= a) ++q;
+  return q;
+}
+
+}  // namespace
+
 void Rasterizer::rasterizeTriangle(const SetupTriangle& t, uint32_t index, int32_t x0, int32_t y0, int32_t x1,
                                    int32_t y1, std::vector<Quad>& out) const {
   // x0..x1, y0..y1: the pixels of the triangle's box inside this tile. Quads start even.
@@ -37,8 +53,14 @@ void Rasterizer::rasterizeTriangle(const SetupTriangle& t, uint32_t index, int32
     stepY[e] = int64_t(t.edges[e].b) * kSubPixelScale;
     row[e] = t.edges[e].at(int64_t(qx0) * kSubPixelScale + half, int64_t(qy0) * kSubPixelScale + half);
   }
+  // Edge e at the quad's lanes is its value at lane 0 plus laneOffset[e]; a lane is inside when
+  // all three are >= 0, that is when their bitwise OR is (no sign bit set).
+  i64x4 laneOffset[3];
   int64_t worst[3];  // an edge's smallest lane offset: min over {0, stepX, stepY, stepX + stepY}
-  for (int e = 0; e < 3; ++e) worst[e] = std::min<int64_t>(stepX[e], 0) + std::min<int64_t>(stepY[e], 0);
+  for (int e = 0; e < 3; ++e) {
+    laneOffset[e] = i64x4{0, stepX[e], stepY[e], stepX[e] + stepY[e]};
+    worst[e] = std::min<int64_t>(stepX[e], 0) + std::min<int64_t>(stepY[e], 0);
+  }
   const int32_t lastQuad = (x1 - qx0) / 2;
   for (int32_t qy = qy0; qy <= y1; qy += 2) {
     // Each edge is linear along the row, so the quads that can hold coverage form one
@@ -49,29 +71,26 @@ void Rasterizer::rasterizeTriangle(const SetupTriangle& t, uint32_t index, int32
       const int64_t best = row[e] + std::max<int64_t>(stepX[e], 0) + std::max<int64_t>(stepY[e], 0);
       const int64_t step = 2 * stepX[e];
       if (best >= 0 && step >= 0) continue;
-      if (step > 0) first = std::max(first, (-best + step - 1) / step);
-      else if (step < 0) last = std::min(last, best < 0 ? int64_t(-1) : best / -step);
+      if (step > 0) first = std::max(first, floorDivide(-best + step - 1, step));
+      else if (step < 0) last = std::min(last, best < 0 ? int64_t(-1) : floorDivide(best, -step));
       else last = -1;
     }
     int64_t e0 = row[0] + first * 2 * stepX[0], e1 = row[1] + first * 2 * stepX[1], e2 = row[2] + first * 2 * stepX[2];
-    const bool rowInBox = qy >= y0 && qy + 1 <= y1;
+    // The box test keeps coverage inside the scissor the box was clamped to: lanes 0, 1 are
+    // row qy, lanes 2, 3 row qy + 1; lanes 0, 2 column qx, lanes 1, 3 column qx + 1.
+    const uint8_t rowMask = uint8_t((qy >= y0 ? 0x3u : 0u) | (qy + 1 <= y1 ? 0xCu : 0u));
     for (int32_t qx = qx0 + int32_t(2 * first); qx <= qx0 + int32_t(2 * last); qx += 2) {
-      uint8_t coverage = 0;
-      // Most quads of a large triangle are wholly inside: when every edge's smallest value over
-      // the four lanes is >= 0 and the quad is inside the box, all four lanes are covered.
-      if (rowInBox && qx >= x0 && qx + 1 <= x1 && e0 + worst[0] >= 0 && e1 + worst[1] >= 0 && e2 + worst[2] >= 0) {
-        out.push_back({qx, qy, index, 0xF});
-        e0 += 2 * stepX[0], e1 += 2 * stepX[1], e2 += 2 * stepX[2];
-        continue;
+      const uint8_t colMask = uint8_t((qx >= x0 ? 0x5u : 0u) | (qx + 1 <= x1 ? 0xAu : 0u));
+      uint8_t coverage;
+      // Most quads of a large triangle are wholly inside: every edge's smallest lane is >= 0.
+      if (((e0 + worst[0]) | (e1 + worst[1]) | (e2 + worst[2])) >= 0) {
+        coverage = 0xF;
+      } else {
+        const i64x4 edges = (e0 + laneOffset[0]) | (e1 + laneOffset[1]) | (e2 + laneOffset[2]);
+        const i64x4 inside = edges >= 0;
+        coverage = uint8_t((inside[0] & 1) | (inside[1] & 2) | (inside[2] & 4) | (inside[3] & 8));
       }
-      for (uint32_t lane = 0; lane < 4; ++lane) {
-        int64_t ox = lane & 1u, oy = lane >> 1;
-        int32_t px = qx + int32_t(ox), py = qy + int32_t(oy);
-        bool inside = (e0 + ox * stepX[0] + oy * stepY[0]) >= 0 && (e1 + ox * stepX[1] + oy * stepY[1]) >= 0 &&
-                      (e2 + ox * stepX[2] + oy * stepY[2]) >= 0;
-        // The box test keeps coverage inside the scissor the box was clamped to.
-        if (inside && px >= x0 && px <= x1 && py >= y0 && py <= y1) coverage |= uint8_t(1u << lane);
-      }
+      coverage &= rowMask & colMask;
       if (coverage) out.push_back({qx, qy, index, coverage});
       e0 += 2 * stepX[0], e1 += 2 * stepX[1], e2 += 2 * stepX[2];
     }

@@ -168,19 +168,19 @@ u32x4 packRgba8(const float* output, uint32_t slot) {
 bool shadeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger, const Quad* quads, uint32_t count) {
   FragmentStage& stage = *w.stage;
   std::array<uint8_t, interp::kQuadsPerBatch> coverage{};
-  std::array<QuadBarycentrics, interp::kQuadsPerBatch> bary;  // filled for slots < `slots`
-  std::array<const Quad*, interp::kQuadsPerBatch> loaded;
+  std::array<QuadBarycentrics, interp::kQuadsPerBatch> bary;  // by quad; filled for i < count
+  std::array<uint32_t, interp::kQuadsPerBatch> quadOf;          // by slot: which quad it holds
+  // All barycentrics first: the four evaluations are independent, so their divisions overlap.
+  for (uint32_t i = 0; i < count; ++i) evaluateQuad(c.triangles[quads[i].triangle], quads[i].x, quads[i].y, bary[i]);
   uint32_t slots = 0;
   for (uint32_t i = 0; i < count; ++i) {
     const Quad& q = quads[i];
-    const SetupTriangle& t = c.triangles[q.triangle];
-    evaluateQuad(t, q.x, q.y, bary[slots]);
     // Early depth: the shader cannot change the outcome, so test (and write) before shading.
-    uint32_t mask = c.earlyDepth ? merger.testDepthQuad(q.x, q.y, bary[slots].z, q.coverage) : q.coverage;
+    uint32_t mask = c.earlyDepth ? merger.testDepthQuad(q.x, q.y, bary[i].z, q.coverage) : q.coverage;
     if (!mask) continue;
     coverage[slots] = uint8_t(mask);
-    loaded[slots] = &q;
-    stage.loadQuad(slots, t, q, bary[slots], c.records.data(), c.stride);
+    quadOf[slots] = i;
+    stage.loadQuad(slots, c.triangles[q.triangle], q, bary[i], c.records.data(), c.stride);
     ++slots;
   }
   if (!slots) return true;
@@ -200,21 +200,26 @@ bool shadeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger, c
   }
   const interp::LaneMask discarded = stage.discardedLanes();
   for (uint32_t s = 0; s < slots; ++s) {
-    const Quad& q = *loaded[s];
+    const Quad& q = quads[quadOf[s]];
     w.stats.fragmentsShaded += uint32_t(std::popcount(coverage[s]));
     if (c.overdraw)
       for (uint32_t l = 0; l < kQuadLanes; ++l)
         if ((coverage[s] >> l) & 1u) ++(*c.overdraw)[size_t(quadLaneY(q.y, l)) * c.framebuffer.width() + quadLaneX(q.x, l)];
     uint32_t live = coverage[s] & ~(discarded >> (s * kQuadLanes)) & 0xFu;
-    if (!c.earlyDepth) live = merger.testDepthQuad(q.x, q.y, stage.writesDepth() ? stage.depthQuad(s) : bary[s].z, live);
+    if (!c.earlyDepth) live = merger.testDepthQuad(q.x, q.y, stage.writesDepth() ? stage.depthQuad(s) : bary[quadOf[s]].z, live);
     if (!live) continue;
     w.stats.fragmentsWritten += uint32_t(std::popcount(live));
     for (uint32_t target = 0; target < targets; ++target) {
       if (const float* f = plain[target]) {
         const u32x4 packed = packRgba8(f, s);
         ColorTarget& ct = c.framebuffer.colorTarget(target);
-        for (uint32_t l = 0; l < kQuadLanes; ++l)
-          if ((live >> l) & 1u) std::memcpy(ct.rgba8At(quadLaneX(q.x, l), quadLaneY(q.y, l)), &packed[l], 4);
+        if (live == 0xFu) {  // a whole quad: two rows of two adjacent pixels
+          std::memcpy(ct.rgba8At(q.x, q.y), &packed[0], 8);
+          std::memcpy(ct.rgba8At(q.x, q.y + 1), &packed[2], 8);
+        } else {
+          for (uint32_t l = 0; l < kQuadLanes; ++l)
+            if ((live >> l) & 1u) std::memcpy(ct.rgba8At(quadLaneX(q.x, l), quadLaneY(q.y, l)), &packed[l], 4);
+        }
       } else if (stage.hasColorOutput(target)) {
         for (uint32_t l = 0; l < kQuadLanes; ++l)
           if ((live >> l) & 1u)
