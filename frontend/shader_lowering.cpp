@@ -139,6 +139,7 @@ LoweringPlan planLowering(const VersionDirective& version, ShaderStage stage, st
   std::vector<GlslToken> tokens = tokenizeGlsl(text);
   UsageScan scan = scanUsage(tokens);
   DepthModeLookups depthModes = findDepthModeLookups(tokens);
+  plan.insertions = sizeUnsizedUniformArrays(tokens);
   std::set<const LegacyBuiltin*> used;
   for (const LegacyBuiltin& b : legacyBuiltins())
     if (scan.identifiers.count(b.glName) && legacyRole(b, stage) != LegacyRole::None) addWithNeeds(b, used);
@@ -165,16 +166,21 @@ LoweringPlan planLowering(const VersionDirective& version, ShaderStage stage, st
 }
 
 std::string textForGlslang(const LoweringPlan& plan, std::string_view text) {
-  std::string out(text);
-  if (plan.commentOutLine <= 0) return out;
-  size_t start = 0;
-  for (int line = 1; line < plan.commentOutLine && start != std::string::npos; ++line) {
-    start = out.find('\n', start);
-    if (start != std::string::npos) ++start;
+  std::vector<SourceInsertion> insertions = plan.insertions;
+  if (plan.commentOutLine > 0) {  // "#version 100" -> "//#version 100"
+    size_t start = 0;
+    for (int line = 1; line < plan.commentOutLine && start != std::string_view::npos; ++line) {
+      start = text.find('\n', start);
+      if (start != std::string_view::npos) ++start;
+    }
+    size_t hash = start == std::string_view::npos ? start : text.find('#', start);
+    if (hash != std::string_view::npos) insertions.push_back({hash, "//"});
   }
-  if (start == std::string::npos) return out;
-  size_t hash = out.find('#', start);
-  if (hash != std::string::npos) out.insert(hash, "//");  // "#version 100" -> "//#version 100"
+  // From the end, so that the offsets of the earlier ones still hold.
+  std::stable_sort(insertions.begin(), insertions.end(), [](auto& a, auto& b) { return a.offset > b.offset; });
+  std::string out(text);
+  for (const SourceInsertion& insertion : insertions)
+    if (insertion.offset <= out.size()) out.insert(insertion.offset, insertion.text);
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "frontend/shader_source.hpp"
+#include "frontend/unsized_array_initializers.hpp"
 #include "frontend/version_directive.hpp"
 
 namespace pipette::frontend {
@@ -18,6 +19,7 @@ struct LoweringPlan {
   int commentOutLine = 0;                // the #version line glslang must not see (forced versions)
   std::string preamble;                  // read by glslang before the student's first line
   std::vector<std::string> legacyNames;  // legacy gl_ names (and functions) the shader uses
+  std::vector<SourceInsertion> insertions;  // array sizes written into the text (never a newline)
 };
 
 // Desktop below 330 (or no #version, or the compatibility profile) is parsed as 330 core;
@@ -25,8 +27,9 @@ struct LoweringPlan {
 // dialect, so `#version 330 core` with gl_FragColor or texture2D compiles too.
 LoweringPlan planLowering(const VersionDirective& version, ShaderStage stage, std::string_view text);
 
-// The text glslang reads: the student's, with the #version line turned into a comment when the
-// version is forced (else glslang insists it come first, before the preamble and any comment).
+// The text glslang reads: the student's, with the plan's insertions and the #version line turned
+// into a comment when the version is forced (else glslang insists it come first, before the
+// preamble and any comment). Lines stay where they were.
 std::string textForGlslang(const LoweringPlan& plan, std::string_view text);
 
 }  // namespace pipette::frontend
