@@ -15,6 +15,7 @@
 #include "frontend/macro_guard.hpp"
 #include "frontend/shader_lowering.hpp"
 #include "frontend/spirv_passes.hpp"
+#include "frontend/spirv_sampler_structs.hpp"
 #include "frontend/spirv_validator.hpp"
 #include "frontend/uniform_initializers.hpp"
 #include "frontend/version_directive.hpp"
@@ -111,6 +112,7 @@ void restoreBoolUniforms(const AstFacts& facts, std::vector<UniformVariable>& un
 }
 
 bool finishSpirv(const CompileOptions& options, CompiledShader& out) {
+  mergeSamplerStructTwins(out.spirv);  // a struct with a sampler member: glslang declares it twice
   if (auto invalid = validateSpirv(out.spirv, out.path)) {
     out.diagnostics.push_back(*invalid);
     return false;

@@ -120,8 +120,8 @@ Reflection reflectSpirv(std::span<const uint32_t> words) {
   for (const auto* list : {&r.inputs, &r.outputs})
     for (const StageVariable& v : *list)
       if (!v.builtIn.empty() && v.used) r.builtInsUsed.push_back(v.displayName);
-  addUniformBlocks(info, r);
   addSamplers(info, r);
+  addUniformBlocks(info, r);  // after the sampler variables: samplers inside structs follow them
   return r;
 }
 

@@ -1,6 +1,8 @@
 // Flattening a block: struct members by their Offset, arrays of structs (and arrays of arrays)
 // element by element at ArrayStride, and leaves (scalars, vectors, matrices, arrays of those)
 // with their strides. MatrixStride and RowMajor are member decorations of the enclosing struct.
+// Samplers inside structs (glslang keeps such a default block in UniformConstant storage) are
+// listed with the samplers, each with a binding of its own.
 #include "frontend/reflection_uniforms.hpp"
 
 #include <algorithm>
@@ -24,17 +26,51 @@ struct MemberLayout {
   bool rowMajor = false;
 };
 
+bool isHandle(const SpirvType* t) {
+  return t && (t->op == kTypeImage || t->op == kTypeSampler || t->op == kTypeSampledImage);
+}
+
+// As the student wrote it: legacy names restored, and members the frontend renamed for being
+// later keywords or Vulkan type names (`sampler` -> `pipette_sampler`) without the prefix.
+// Only those renames put pipette_ after a '.'; legacy names are whole variables.
+std::string uniformDisplayName(const std::string& name) {
+  std::string out = legacyDisplayName(name);
+  for (size_t at = out.find(".pipette_"); at != std::string::npos; at = out.find(".pipette_", at + 1))
+    out.erase(at + 1, 8);
+  return out;
+}
+
+// The samplers inside structs: there is no Binding to read, so they take the bindings after
+// the highest in the module, one per sampler (or array of samplers) in member order, arrays of
+// structs element by element. interpreter/decode_variables.cpp (addMemberSamplers) numbers
+// them the same way; the pipeline binds textures by these numbers.
+struct MemberSamplers {
+  std::vector<SamplerBinding>& out;
+  uint32_t nextBinding = 0;
+};
+
+uint32_t firstFreeBinding(const SpirvInfo& info) {
+  uint32_t next = 0;
+  for (const auto& [id, decorations] : info.decorations)
+    if (auto it = decorations.find(dec::kBinding); it != decorations.end() && !it->second.empty())
+      next = std::max(next, it->second[0] + 1);
+  return next;
+}
+
 class BlockFlattener {
  public:
-  BlockFlattener(const SpirvInfo& info, const UniformBlock& block, std::vector<UniformVariable>& out)
-      : info_(info), block_(block), out_(out) {}
+  BlockFlattener(const SpirvInfo& info, const UniformBlock& block, std::vector<UniformVariable>& out,
+                 MemberSamplers& samplers)
+      : info_(info), block_(block), out_(out), samplers_(samplers) {}
 
   void flatten(uint32_t typeId, const std::string& name, uint32_t offset, MemberLayout layout, bool used, int depth) {
     const SpirvType* t = info_.type(typeId);
     if (!t || depth > 32) return;
+    if (isHandle(t)) return addSampler(typeId, name, 0, used);
     if (t->op == kTypeArray || t->op == kTypeRuntimeArray) {
       uint32_t stride = literalOr(info_.decoration(typeId, dec::kArrayStride), 0);
       const SpirvType* element = info_.type(t->element);
+      if (isHandle(element)) return addSampler(t->element, name, t->count, used);
       bool expand = element && (element->op == kTypeStruct || element->op == kTypeArray);
       if (!expand) return addLeaf(t->element, name, offset, layout, used, t->count, stride);
       for (uint32_t k = 0; k < t->count && k < 4096; ++k)
@@ -63,7 +99,7 @@ class BlockFlattener {
     uint32_t scalarBytes = leaf.kind == ScalarKind::Double ? 8 : 4;
     UniformVariable u;
     u.name = name;
-    u.displayName = legacyDisplayName(name);
+    u.displayName = uniformDisplayName(name);
     u.typeName = leaf.typeName;
     u.scalarKind = leaf.kind;
     u.componentCount = leaf.components;
@@ -83,9 +119,34 @@ class BlockFlattener {
     out_.push_back(std::move(u));
   }
 
+  // Image and separate-sampler members take a binding too (the interpreter gives them slots)
+  // but only sampled images are listed: GLSL for OpenGL has no others in structs.
+  void addSampler(uint32_t typeId, const std::string& name, uint32_t arraySize, bool used) {
+    uint32_t binding = samplers_.nextBinding++;
+    const SpirvType* sampled = info_.type(typeId);
+    const SpirvType* image = sampled && sampled->op == kTypeSampledImage ? info_.type(sampled->element) : nullptr;
+    if (!image) return;
+    SamplerBinding s;
+    s.name = name;
+    s.displayName = uniformDisplayName(name);
+    s.typeName = samplerTypeName(info_, *image) + (arraySize ? "[" + std::to_string(arraySize) + "]" : "");
+    s.set = block_.set;
+    s.binding = static_cast<int>(binding);
+    s.dimension = static_cast<SamplerDim>(std::min<uint32_t>(image->dim, 6));
+    s.shadow = image->depth == 1;
+    s.arrayed = image->arrayed != 0;
+    s.multisampled = image->multisampled != 0;
+    s.arraySize = static_cast<int>(arraySize);
+    s.resultKind = scalarKindOf(info_, image->element);
+    s.used = used;
+    s.variableId = block_.variableId;
+    samplers_.out.push_back(std::move(s));
+  }
+
   const SpirvInfo& info_;
   const UniformBlock& block_;
   std::vector<UniformVariable>& out_;
+  MemberSamplers& samplers_;
 };
 
 bool isBlockVariable(const SpirvInfo& info, const SpirvVariable& var, uint32_t& structType, bool& storage) {
@@ -96,12 +157,14 @@ bool isBlockVariable(const SpirvInfo& info, const SpirvVariable& var, uint32_t& 
   bool bufferBlock = info.decoration(structType, dec::kBufferBlock) != nullptr;
   storage = var.storageClass == spv_storage::kStorageBuffer || bufferBlock;
   return (var.storageClass == spv_storage::kUniform && (block || bufferBlock)) ||
-         (var.storageClass == spv_storage::kStorageBuffer && block);
+         (var.storageClass == spv_storage::kStorageBuffer && block) ||
+         (var.storageClass == spv_storage::kUniformConstant && block);  // holding samplers in structs
 }
 
 }  // namespace
 
 void addUniformBlocks(const SpirvInfo& info, Reflection& r) {
+  MemberSamplers samplers{r.samplers, firstFreeBinding(info)};
   for (const SpirvVariable& var : info.variables) {
     uint32_t structType = 0;
     UniformBlock block;
@@ -118,7 +181,7 @@ void addUniformBlocks(const SpirvInfo& info, Reflection& r) {
     auto usedMembers = info.usedMembers.find(var.id);
     std::string prefix = block.defaultBlock || block.instanceName.empty() ? "" : block.name + ".";
     size_t first = r.uniforms.size();
-    BlockFlattener flattener(info, block, r.uniforms);
+    BlockFlattener flattener(info, block, r.uniforms, samplers);
     for (uint32_t m = 0; m < t->members.size(); ++m) {
       bool used = block.used && (usedMembers == info.usedMembers.end() || usedMembers->second.count(m) > 0);
       uint32_t offset = literalOr(info.memberDecoration(structType, m, dec::kOffset), 0);

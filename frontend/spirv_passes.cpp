@@ -65,7 +65,8 @@ bool optimizeSpirv(std::vector<uint32_t>& words, const std::string& path, std::v
                            ""});
     return false;
   }
-  spvtools::Optimizer optimizer(SPV_ENV_VULKAN_1_0);
+  // Samplers inside structs are valid only under OpenGL rules (see spirv_validator.hpp).
+  spvtools::Optimizer optimizer(structsHoldOpaqueTypes(words) ? SPV_ENV_OPENGL_4_5 : SPV_ENV_VULKAN_1_0);
   std::string messages;
   optimizer.SetMessageConsumer([&](spv_message_level_t level, const char*, const spv_position_t&, const char* text) {
     if (level <= SPV_MSG_ERROR) messages += std::string("\n  ") + text;

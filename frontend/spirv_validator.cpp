@@ -4,6 +4,7 @@
 #include <spirv-tools/libspirv.hpp>
 
 #include <algorithm>
+#include <set>
 #include <vector>
 
 namespace pipette::frontend {
@@ -44,8 +45,26 @@ std::optional<Diagnostic> validateIn(spv_target_env env, std::span<const uint32_
 
 }  // namespace
 
+bool structsHoldOpaqueTypes(std::span<const uint32_t> words) {
+  constexpr uint32_t kOpTypeImage = 25, kOpTypeSampler = 26, kOpTypeSampledImage = 27, kOpTypeArray = 28,
+                     kOpTypeRuntimeArray = 29, kOpTypeStruct = 30;
+  std::set<uint32_t> opaque;  // opaque types and arrays of them (types come before their uses)
+  for (size_t i = 5; i < words.size();) {
+    uint32_t op = words[i] & 0xffff, count = words[i] >> 16;
+    if (count == 0 || i + count > words.size()) return false;
+    if (op == kOpTypeImage || op == kOpTypeSampler || op == kOpTypeSampledImage) opaque.insert(words[i + 1]);
+    if ((op == kOpTypeArray || op == kOpTypeRuntimeArray) && count > 2 && opaque.count(words[i + 2]))
+      opaque.insert(words[i + 1]);
+    if (op == kOpTypeStruct)
+      for (uint32_t m = 2; m < count; ++m)
+        if (opaque.count(words[i + m])) return true;  // nested structs: the innermost is found first
+    i += count;
+  }
+  return false;
+}
+
 std::optional<Diagnostic> validateSpirv(std::span<const uint32_t> words, const std::string& path) {
-  return validateIn(SPV_ENV_VULKAN_1_0, words, path);
+  return validateIn(structsHoldOpaqueTypes(words) ? SPV_ENV_OPENGL_4_5 : SPV_ENV_VULKAN_1_0, words, path);
 }
 
 std::optional<Diagnostic> validateSpirvForOpenGl(std::span<const uint32_t> words, const std::string& path) {

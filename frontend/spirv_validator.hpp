@@ -10,7 +10,14 @@
 
 namespace pipette::frontend {
 
-// Validates for Vulkan 1.0 (SPIR-V 1.0) rules, the environment glslang targets; nullopt when valid.
+// True when a struct type holds an image or sampler, as glslang's default uniform block does for
+// `struct S { sampler2D tex; ... }; uniform S s;`. Vulkan forbids such structs
+// (VUID-StandaloneSpirv-None-04667), OpenGL SPIR-V allows them, and the interpreter runs them:
+// a sampler is a one-word handle wherever it sits.
+bool structsHoldOpaqueTypes(std::span<const uint32_t> words);
+
+// Validates for Vulkan 1.0 (SPIR-V 1.0) rules, the environment glslang targets, or for OpenGL 4.5
+// rules when structsHoldOpaqueTypes(); nullopt when valid.
 std::optional<Diagnostic> validateSpirv(std::span<const uint32_t> words, const std::string& path);
 
 // Validates for OpenGL 4.5 (GL_ARB_gl_spirv) rules, which allow OriginLowerLeft: the check that

@@ -36,6 +36,8 @@ class ModuleDecoder {
   void addInterfaceVariable(uint32_t varId, uint32_t offset, bool output);
   void addBufferVariable(uint32_t varId, uint32_t offset, uint32_t storageClass);
   void addImageVariable(uint32_t varId, uint32_t offset);
+  void addMemberSamplers(const RawInstruction& var, uint32_t typeId, uint32_t word, std::string& path);
+  void addMemberSampler(const RawInstruction& var, uint32_t typeId, uint32_t word, const std::string& path);
   void layoutCopies(uint32_t typeId, uint32_t byteOffset, uint32_t word, uint32_t matrixStride,
                     bool rowMajor, BufferVariable& out);
   void finishInterface();
@@ -74,6 +76,8 @@ class ModuleDecoder {
   // Phi copies per CFG edge, keyed by (from label << 32 | to label), before placement.
   std::unordered_map<uint64_t, std::vector<PhiCopy>> pendingEdges_;
   std::vector<std::vector<uint32_t>> callees_;  // per function index
+  uint32_t nextMemberSamplerBinding_ = ~0u;     // see addMemberSamplers; ~0u until first needed
+  static constexpr uint32_t kMaxMemberSamplers = 4096;  // as many as reflection lists
 };
 
 std::string capabilityName(uint32_t capability);

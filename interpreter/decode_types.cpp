@@ -80,6 +80,7 @@ void ModuleDecoder::decodeType(const RawInstruction& ri) {
              : ri.op == spv::OpTypeMatrix ? TypeKind::Matrix : TypeKind::Array;
       t.element = ri.operand(2);
       t.scalar = e.scalar;
+      t.holdsOpaque = e.holdsOpaque;
       if (ri.op == spv::OpTypeArray) {
         bool isConstant = false;
         t.count = d_.constantValue(ri.operand(3), &isConstant);
@@ -100,6 +101,7 @@ void ModuleDecoder::decodeType(const RawInstruction& ri) {
     }
     case spv::OpTypeRuntimeArray:
       t.kind = TypeKind::RuntimeArray; t.element = ri.operand(2); t.words = 0;
+      t.holdsOpaque = elementOf(2).holdsOpaque;
       break;
     case spv::OpTypeStruct:
       t.kind = TypeKind::Struct;
@@ -114,7 +116,7 @@ void ModuleDecoder::decodeType(const RawInstruction& ri) {
     case spv::OpTypeImage:
       decodeImageType(ri, t);
       break;
-    case spv::OpTypeSampler: t.kind = TypeKind::Sampler; t.words = 1; break;
+    case spv::OpTypeSampler: t.kind = TypeKind::Sampler; t.words = 1; t.holdsOpaque = true; break;
     case spv::OpTypeSampledImage: {
       const Type& image = elementOf(2);
       t = image;
@@ -130,6 +132,7 @@ void ModuleDecoder::decodeType(const RawInstruction& ri) {
 void ModuleDecoder::decodeImageType(const RawInstruction& ri, Type& t) {
   t.kind = TypeKind::Image;
   t.words = 1;  // a handle: the image table slot
+  t.holdsOpaque = true;
   t.element = ri.operand(2);
   t.scalar = d_.module().types[ri.operand(2)].scalar;
   switch (ri.operand(3)) {
@@ -157,6 +160,7 @@ void ModuleDecoder::finishStruct(uint32_t id) {
     if (first) scalar = mt.scalar;
     else if (mt.scalar != scalar) uniformScalar = false;
     first = false;
+    t.holdsOpaque = t.holdsOpaque || mt.holdsOpaque;
   }
   t.words = offset;
   t.scalar = uniformScalar ? scalar : ScalarKind::None;

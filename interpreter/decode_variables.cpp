@@ -1,7 +1,8 @@
 // Global variables: where each lives in the register file, and how the host reaches it.
 // Inputs and outputs become InterfaceVariables (gl_PerVertex-style blocks member by member),
 // uniform blocks become BufferVariables with a byte-offset -> word copy list computed from
-// the Offset/ArrayStride/MatrixStride decorations, samplers become image-table slots.
+// the Offset/ArrayStride/MatrixStride decorations, samplers become image-table slots (those
+// inside structs of glslang's UniformConstant default block too, see addMemberSamplers).
 #include <algorithm>
 
 #include "interpreter/decode_internal.hpp"
@@ -9,6 +10,10 @@
 namespace pipette::interp {
 
 namespace {
+
+bool isHandle(const Type& t) {
+  return t.kind == TypeKind::SampledImage || t.kind == TypeKind::Image || t.kind == TypeKind::Sampler;
+}
 
 Interpolation interpolationOf(const Decoder& d, uint32_t id) {
   if (d.hasDecoration(id, spv::DecorationFlat)) return Interpolation::Flat;
@@ -75,6 +80,12 @@ void ModuleDecoder::decodeGlobalVariable(const RawInstruction& ri) {
           (t.kind == TypeKind::Array && (m.types[t.element].kind == TypeKind::SampledImage ||
                                          m.types[t.element].kind == TypeKind::Image))) {
         addImageVariable(id, offset);
+      } else if (t.kind == TypeKind::Struct && t.holdsOpaque && d_.hasDecoration(pointee, spv::DecorationBlock)) {
+        // glslang's default uniform block when a struct in it has a sampler member: the data
+        // words come from the block's bytes, the sampler words hold image-table slots.
+        addBufferVariable(id, offset, storage);
+        std::string path;
+        addMemberSamplers(ri, pointee, 0, path);
       } else {
         d_.refuse(ri, "loose uniforms outside a uniform block (OpenGL SPIR-V) are not "
                       "implemented; compile with relaxed Vulkan rules");
@@ -221,6 +232,66 @@ void ModuleDecoder::addImageVariable(uint32_t varId, uint32_t offset) {
   for (uint32_t i = 0; i < v.count; ++i) slots[i] = v.firstSlot + i;
   m.initialValues.push_back({offset, slots});
   m.images.push_back(v);
+}
+
+// The samplers inside a struct (in glslang's UniformConstant default uniform block), found
+// depth first: an array of structs element by element, an array of samplers as one variable.
+void ModuleDecoder::addMemberSamplers(const RawInstruction& var, uint32_t typeId, uint32_t word, std::string& path) {
+  Module& m = d_.module();
+  const Type& t = m.types[typeId];
+  if (!t.holdsOpaque || d_.failed()) return;
+  if (isHandle(t) || (t.kind == TypeKind::Array && isHandle(m.types[t.element]))) {
+    addMemberSampler(var, typeId, word, path);
+    return;
+  }
+  size_t length = path.size();
+  if (t.kind == TypeKind::Array) {
+    if (m.imageSlots + t.count > kMaxMemberSamplers) {
+      d_.refuse(var, "more than " + std::to_string(kMaxMemberSamplers) + " samplers in structs are not implemented");
+      return;
+    }
+    for (uint32_t i = 0; i < t.count; ++i) {
+      path += "[" + std::to_string(i) + "]";
+      addMemberSamplers(var, t.element, word + i * m.types[t.element].words, path);
+      path.resize(length);
+    }
+  } else if (t.kind == TypeKind::Struct) {
+    for (uint32_t i = 0; i < t.members.size(); ++i) {
+      auto name = d_.memberNames.find((uint64_t(typeId) << 32) | i);
+      path += (path.empty() ? "" : ".") + (name != d_.memberNames.end() ? name->second : std::to_string(i));
+      addMemberSamplers(var, t.members[i], word + t.memberOffsets[i], path);
+      path.resize(length);
+    }
+  }
+}
+
+// A sampler inside a struct has no binding of its own: each one takes the next binding after
+// the highest in the module, in the order above. frontend/reflection_uniforms.cpp numbers them
+// the same way for the pipeline, which binds textures by the (set, binding) reflection gives.
+void ModuleDecoder::addMemberSampler(const RawInstruction& var, uint32_t typeId, uint32_t word,
+                                     const std::string& path) {
+  Module& m = d_.module();
+  const Type& t = m.types[typeId];
+  if (nextMemberSamplerBinding_ == ~0u) {
+    nextMemberSamplerBinding_ = 0;
+    for (const auto& [id, list] : d_.decorations)
+      for (const Decoder::Decoration& dec : list)
+        if (dec.kind == spv::DecorationBinding) nextMemberSamplerBinding_ = std::max(nextMemberSamplerBinding_, dec.value + 1);
+  }
+  ImageVariable v;
+  v.name = path;
+  v.set = d_.decoration(var.operand(2), spv::DecorationDescriptorSet).value_or(0);
+  v.binding = nextMemberSamplerBinding_++;
+  v.count = t.kind == TypeKind::Array ? t.count : 1;
+  v.typeId = t.kind == TypeKind::Array ? t.element : typeId;
+  v.firstSlot = m.imageSlots;
+  m.imageSlots += v.count;
+  // As for a sampler variable, the words hold slot numbers, so a load yields the handle.
+  std::vector<uint32_t> slots(v.count);
+  for (uint32_t i = 0; i < v.count; ++i) slots[i] = v.firstSlot + i;
+  uint32_t variableOffset = *d_.staticPointer(var.operand(2));
+  m.initialValues.push_back({variableOffset + word * static_cast<uint32_t>(kLanes), slots});
+  m.images.push_back(std::move(v));
 }
 
 void ModuleDecoder::finishInterface() {

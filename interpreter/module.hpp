@@ -33,6 +33,8 @@ struct Type {
   uint32_t storageClass = 0;  // pointers
   std::vector<uint32_t> members;        // struct member type ids
   std::vector<uint32_t> memberOffsets;  // struct member offsets in flattened words
+  // an image or sampler handle, or an array or struct holding one (a sampler in a struct)
+  bool holdsOpaque = false;
   // images
   ImageDim dim = ImageDim::Dim2D;
   bool depthImage = false, arrayed = false, multisampled = false;
@@ -71,7 +73,10 @@ struct BufferVariable {
   std::vector<Copy> copies;  // one per flattened word: where its bytes are in the buffer
 };
 
-// A sampler (or image) variable in UniformConstant storage; arrays take `count` slots.
+// A sampler (or image) variable in UniformConstant storage; arrays take `count` slots. A sampler
+// member of a struct in glslang's UniformConstant default uniform block is one too, named by
+// its GLSL path ("s.tex", "lights[1].shadowMap") and given a binding of its own (see
+// decode_variables.cpp).
 struct ImageVariable {
   std::string name;
   uint32_t set = 0, binding = 0;

@@ -84,7 +84,8 @@ std::string ProgramUniforms::spirvName(const std::string& name) const {
 }
 
 bool ProgramUniforms::isSampler(const std::string& name) const {
-  std::string base = name.substr(0, name.find('['));
+  // "tex", "tex[2]", and samplers inside structs: "s.tex", "lights[1].shadowMap[0]".
+  std::string base = name.ends_with(']') ? name.substr(0, name.rfind('[')) : name;
   for (const frontend::Reflection* r : {&program_.vertexShader.reflection, &program_.fragmentShader.reflection})
     for (const frontend::SamplerBinding& s : r->samplers)
       if (s.name == base || s.displayName == base) return true;
