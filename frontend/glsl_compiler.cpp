@@ -1,6 +1,7 @@
 // compileShader: the frontend's own checks first (NUL byte, #version, macro bombs), then the
-// lowering plan, glslang, the AST checks glslang reports without a line (missing main,
-// recursion), SPIR-V generation, validation, optional optimization, and reflection.
+// lowering plan, glslang (parsing again for consts it cannot fold), the AST checks glslang
+// reports without a line (missing main, recursion), SPIR-V generation, validation, optional
+// optimization, and reflection.
 #include "frontend/glsl_compiler.hpp"
 
 #include <algorithm>
@@ -17,6 +18,7 @@
 #include "frontend/spirv_passes.hpp"
 #include "frontend/spirv_sampler_structs.hpp"
 #include "frontend/spirv_validator.hpp"
+#include "frontend/unfolded_constants.hpp"
 #include "frontend/uniform_initializers.hpp"
 #include "frontend/version_directive.hpp"
 
@@ -142,8 +144,9 @@ void compileInto(const ShaderSource& src, const CompileOptions& options, Compile
   if (!checkSource(source, src.path, out.diagnostics)) return;
   LoweringPlan plan = planLowering(findVersionDirective(source), src.stage, source.text());
   out.legacyNames = plan.legacyNames;
-  GlslangSession session(src, source, plan, options.debugInfo);
-  if (!session.parse(out.diagnostics)) return;
+  ParsedShader parsed = parseShader(src, source, plan, options.debugInfo, out.diagnostics);
+  if (!parsed.ok) return;
+  GlslangSession& session = *parsed.session;
   out.glslVersion = session.version();
   out.es = session.es();
   AstFacts facts = session.astFacts();

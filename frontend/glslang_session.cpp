@@ -79,6 +79,8 @@ bool GlslangSession::parse(std::vector<Diagnostic>& diagnostics) {
   return ok;
 }
 
+const glslang::TIntermediate* GlslangSession::intermediate() const { return shader_->getIntermediate(); }
+
 AstFacts GlslangSession::astFacts() const {
   const glslang::TIntermediate* intermediate = shader_->getIntermediate();
   return intermediate ? collectAstFacts(*intermediate) : AstFacts{};

@@ -16,6 +16,7 @@
 namespace glslang {
 class TShader;
 class TProgram;
+class TIntermediate;
 }  // namespace glslang
 
 namespace pipette::frontend {
@@ -30,6 +31,7 @@ class GlslangSession {
 
   bool parse(std::vector<Diagnostic>& diagnostics);
   AstFacts astFacts() const;  // after a successful parse
+  const glslang::TIntermediate* intermediate() const;  // the parsed tree; nullptr before parse()
   bool link(std::vector<Diagnostic>& diagnostics);
   bool generateSpirv(std::vector<uint32_t>& words, std::vector<Diagnostic>& diagnostics);
   int version() const;        // the version glslang compiled at
