@@ -11,18 +11,27 @@ Rasterizer::Rasterizer(uint32_t width, uint32_t height)
     : width_(width),
       height_(height),
       tilesX_((width + kTileSize - 1) / kTileSize),
-      tilesY_((height + kTileSize - 1) / kTileSize),
-      bins_(size_t(tilesX_) * tilesY_) {}
+      tilesY_((height + kTileSize - 1) / kTileSize) {}
 
 void Rasterizer::binTriangles(std::span<const SetupTriangle> triangles) {
-  for (std::vector<uint32_t>& bin : bins_) bin.clear();
-  for (uint32_t i = 0; i < triangles.size(); ++i) {
-    const SetupTriangle& t = triangles[i];
+  resetBins(1);
+  binChunk(0, triangles);
+}
+
+void Rasterizer::resetBins(unsigned chunks) {
+  chunks_ = chunks;
+  if (bins_.size() < size_t(chunks) * tileCount()) bins_.resize(size_t(chunks) * tileCount());
+  for (std::vector<const SetupTriangle*>& bin : bins_) bin.clear();  // keeps the capacity for the next draw
+}
+
+void Rasterizer::binChunk(unsigned chunk, std::span<const SetupTriangle> triangles) {
+  std::vector<const SetupTriangle*>* bins = bins_.data() + size_t(chunk) * tileCount();
+  for (const SetupTriangle& t : triangles) {
     int32_t tx0 = std::max(t.minX, 0) / kTileSize, ty0 = std::max(t.minY, 0) / kTileSize;
     int32_t tx1 = std::min(t.maxX / kTileSize, int32_t(tilesX_) - 1);
     int32_t ty1 = std::min(t.maxY / kTileSize, int32_t(tilesY_) - 1);
     for (int32_t ty = ty0; ty <= ty1; ++ty)
-      for (int32_t tx = tx0; tx <= tx1; ++tx) bins_[size_t(ty) * tilesX_ + tx].push_back(i);
+      for (int32_t tx = tx0; tx <= tx1; ++tx) bins[size_t(ty) * tilesX_ + tx].push_back(&t);
   }
 }
 
@@ -42,8 +51,8 @@ int64_t floorDivide(int64_t a, int64_t b) {
 
 }  // namespace
 
-void Rasterizer::rasterizeTriangle(const SetupTriangle& t, uint32_t index, int32_t x0, int32_t y0, int32_t x1,
-                                   int32_t y1, std::vector<Quad>& out) const {
+void Rasterizer::rasterizeTriangle(const SetupTriangle& t, int32_t x0, int32_t y0, int32_t x1, int32_t y1,
+                                   std::vector<Quad>& out) const {
   // x0..x1, y0..y1: the pixels of the triangle's box inside this tile. Quads start even.
   const int64_t half = kSubPixelScale / 2;
   int32_t qx0 = x0 & ~1, qy0 = y0 & ~1;
@@ -91,27 +100,27 @@ void Rasterizer::rasterizeTriangle(const SetupTriangle& t, uint32_t index, int32
         coverage = uint8_t((inside[0] & 1) | (inside[1] & 2) | (inside[2] & 4) | (inside[3] & 8));
       }
       coverage &= rowMask & colMask;
-      if (coverage) out.push_back({qx, qy, index, coverage});
+      if (coverage) out.push_back({qx, qy, &t, coverage});
       e0 += 2 * stepX[0], e1 += 2 * stepX[1], e2 += 2 * stepX[2];
     }
     for (int e = 0; e < 3; ++e) row[e] += 2 * stepY[e];
   }
 }
 
-void Rasterizer::rasterizeTile(uint32_t tile, std::span<const SetupTriangle> triangles, std::vector<Quad>& out) const {
+void Rasterizer::rasterizeTile(uint32_t tile, std::vector<Quad>& out) const {
   int32_t tileX0 = int32_t(tile % tilesX_) * kTileSize, tileY0 = int32_t(tile / tilesX_) * kTileSize;
   int32_t tileX1 = std::min(tileX0 + kTileSize, int32_t(width_)) - 1;
   int32_t tileY1 = std::min(tileY0 + kTileSize, int32_t(height_)) - 1;
-  for (uint32_t index : bins_[tile]) {
-    const SetupTriangle& t = triangles[index];
-    int32_t x0 = std::max(t.minX, tileX0), y0 = std::max(t.minY, tileY0);
-    int32_t x1 = std::min(t.maxX, tileX1), y1 = std::min(t.maxY, tileY1);
-    if (x0 <= x1 && y0 <= y1) rasterizeTriangle(t, index, x0, y0, x1, y1, out);
-  }
+  for (unsigned chunk = 0; chunk < chunks_; ++chunk)
+    for (const SetupTriangle* t : bins_[size_t(chunk) * tileCount() + tile]) {
+      int32_t x0 = std::max(t->minX, tileX0), y0 = std::max(t->minY, tileY0);
+      int32_t x1 = std::min(t->maxX, tileX1), y1 = std::min(t->maxY, tileY1);
+      if (x0 <= x1 && y0 <= y1) rasterizeTriangle(*t, x0, y0, x1, y1, out);
+    }
 }
 
-void Rasterizer::rasterizeAll(std::span<const SetupTriangle> triangles, std::vector<Quad>& out) const {
-  for (uint32_t tile = 0; tile < tileCount(); ++tile) rasterizeTile(tile, triangles, out);
+void Rasterizer::rasterizeAll(std::vector<Quad>& out) const {
+  for (uint32_t tile = 0; tile < tileCount(); ++tile) rasterizeTile(tile, out);
 }
 
 }  // namespace pipette::pipeline

@@ -14,7 +14,7 @@ namespace pipette::pipeline {
 // Lanes not covered are helper lanes when the quad is shaded.
 struct Quad {
   int32_t x = 0, y = 0;
-  uint32_t triangle = 0;  // index into the span given to the rasterizer
+  const SetupTriangle* triangle = nullptr;  // in a span given to binTriangles/binChunk
   uint8_t coverage = 0;
 };
 
@@ -24,24 +24,33 @@ class Rasterizer {
 
   Rasterizer(uint32_t width, uint32_t height);
 
+  uint32_t width() const { return width_; }
+  uint32_t height() const { return height_; }
   uint32_t tilesX() const { return tilesX_; }
   uint32_t tilesY() const { return tilesY_; }
   uint32_t tileCount() const { return tilesX_ * tilesY_; }
 
   // Records, for every tile, the triangles whose bounding box touches it, in order.
   void binTriangles(std::span<const SetupTriangle> triangles);
+  // The same for triangles set up in `chunks` consecutive parts: resetBins(chunks), then
+  // binChunk(k, part k) for each k, concurrently if wanted (each chunk has its own bins).
+  // A tile's triangles are then those of chunk 0, then chunk 1, ...: submission order.
+  void resetBins(unsigned chunks);
+  void binChunk(unsigned chunk, std::span<const SetupTriangle> triangles);
   // Appends the quads of tile `tile` to `out`: triangle by triangle in binning order, then
-  // quad rows bottom to top, left to right. `triangles` must be the span that was binned.
-  void rasterizeTile(uint32_t tile, std::span<const SetupTriangle> triangles, std::vector<Quad>& out) const;
+  // quad rows bottom to top, left to right. The binned triangles must still be in place.
+  void rasterizeTile(uint32_t tile, std::vector<Quad>& out) const;
   // Every tile in order (single thread): tile rows bottom to top, tiles left to right.
-  void rasterizeAll(std::span<const SetupTriangle> triangles, std::vector<Quad>& out) const;
+  void rasterizeAll(std::vector<Quad>& out) const;
 
  private:
-  void rasterizeTriangle(const SetupTriangle& t, uint32_t index, int32_t x0, int32_t y0, int32_t x1, int32_t y1,
+  void rasterizeTriangle(const SetupTriangle& t, int32_t x0, int32_t y0, int32_t x1, int32_t y1,
                          std::vector<Quad>& out) const;
 
   uint32_t width_, height_, tilesX_, tilesY_;
-  std::vector<std::vector<uint32_t>> bins_;
+  unsigned chunks_ = 0;
+  std::vector<std::vector<const SetupTriangle*>> bins_;  // chunk * tileCount() + tile
+
 };
 
 }  // namespace pipette::pipeline

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <optional>
+#include <span>
 #include <bit>
 #include <cstring>
 #include <thread>
@@ -15,6 +17,7 @@
 #include "pipeline/interpolation.hpp"
 #include "pipeline/noperspective_clip.hpp"
 #include "pipeline/output_merger.hpp"
+#include "pipeline/parallel_chunks.hpp"
 #include "pipeline/primitive_assembly.hpp"
 #include "pipeline/rasterizer.hpp"
 #include "pipeline/triangle_setup.hpp"
@@ -23,12 +26,21 @@
 
 namespace pipette::pipeline {
 
+// Set-up of one contiguous part of a draw's primitives. Vertices that clipping creates go to
+// `extraRecords` first, numbered from the draw's vertex count on, and join the shared records
+// (renumbered) once every part is done, so parts can be set up on separate threads.
+struct SetupChunk {
+  std::vector<SetupTriangle> triangles;
+  std::vector<float> extraRecords;
+  ClippedPolygon polygon;
+};
+
 struct Renderer::Scratch {
   std::vector<float> records;
   std::vector<uint32_t> vertexIds;
   std::vector<AssembledPrimitive> primitives;
-  std::vector<SetupTriangle> triangles;
-  ClippedPolygon polygon;
+  std::vector<SetupChunk> chunks;  // kept across draws for their capacity
+  std::optional<Rasterizer> rasterizer;
 };
 
 namespace {
@@ -74,42 +86,50 @@ struct SetupContext {
   const DrawCall& call;
   const VertexOutputLayout& layout;
   ScissorRect scissor;
+  const std::vector<float>& records;  // the vertex stage's records (clipped vertices not yet among them)
 };
 
-void setupTriangleFrom(const SetupContext& c, std::vector<float>& records, std::array<uint32_t, 3> v,
-                       uint32_t provoking, std::vector<SetupTriangle>& out) {
+// Vertex v's record: the vertex stage's, or one of this chunk's clipped vertices.
+const float* recordOf(const SetupContext& c, const SetupChunk& chunk, uint32_t v) {
   const uint32_t stride = c.layout.clip.stride();
-  std::array<WindowVertex, 3> w;
-  for (int i = 0; i < 3; ++i)
-    w[i] = toWindow(records.data() + size_t(v[i]) * stride, c.call.state.viewport, c.call.state.depthRange);
-  if (auto t = setupTriangle(w, v, provoking, c.call.state.raster, c.scissor)) out.push_back(*t);
+  const size_t shaded = c.records.size() / stride;
+  return v < shaded ? c.records.data() + size_t(v) * stride : chunk.extraRecords.data() + (v - shaded) * stride;
 }
 
-// Clipping and set-up of every assembled primitive. Clipped polygons append their new
-// vertices to `records` and are fanned from their first vertex; flat varyings keep the
+void setupTriangleFrom(const SetupContext& c, SetupChunk& chunk, std::array<uint32_t, 3> v, uint32_t provoking) {
+  std::array<WindowVertex, 3> w;
+  for (int i = 0; i < 3; ++i)
+    w[i] = toWindow(recordOf(c, chunk, v[i]), c.call.state.viewport, c.call.state.depthRange);
+  if (auto t = setupTriangle(w, v, provoking, c.call.state.raster, c.scissor)) chunk.triangles.push_back(*t);
+}
+
+// Clipping and set-up of primitives [begin, end). Clipped polygons append their new vertices
+// to the chunk's records and are fanned from their first vertex; flat varyings keep the
 // original provoking vertex.
-void setupPrimitives(const SetupContext& c, Renderer::Scratch& s) {
+void setupPrimitives(const SetupContext& c, std::span<const AssembledPrimitive> primitives, SetupChunk& chunk) {
   const uint32_t stride = c.layout.clip.stride();
   const RasterState& raster = c.call.state.raster;
   Clipper clipper(c.layout.clip, raster.clipDistancesEnabled);
-  auto record = [&](uint32_t v) { return s.records.data() + size_t(v) * stride; };
+  auto record = [&](uint32_t v) { return recordOf(c, chunk, v); };
   auto appendPolygon = [&]() {
-    uint32_t base = static_cast<uint32_t>(s.records.size() / stride);
-    s.records.insert(s.records.end(), s.polygon.data.begin(), s.polygon.data.begin() + size_t(s.polygon.count) * stride);
+    uint32_t base = static_cast<uint32_t>((c.records.size() + chunk.extraRecords.size()) / stride);
+    chunk.extraRecords.insert(chunk.extraRecords.end(), chunk.polygon.data.begin(),
+                              chunk.polygon.data.begin() + size_t(chunk.polygon.count) * stride);
     return base;
   };
-  s.triangles.clear();
-  for (const AssembledPrimitive& p : s.primitives) {
+  chunk.triangles.clear();
+  chunk.extraRecords.clear();
+  for (const AssembledPrimitive& p : primitives) {
     if (p.vertexCount == 3) {
-      ClipOutcome o = clipper.clipTriangle(record(p.vertex[0]), record(p.vertex[1]), record(p.vertex[2]), s.polygon);
-      if (o == ClipOutcome::Inside) setupTriangleFrom(c, s.records, p.vertex, p.provoking, s.triangles);
+      ClipOutcome o = clipper.clipTriangle(record(p.vertex[0]), record(p.vertex[1]), record(p.vertex[2]), chunk.polygon);
+      if (o == ClipOutcome::Inside) setupTriangleFrom(c, chunk, p.vertex, p.provoking);
       if (o != ClipOutcome::Clipped) continue;
       uint32_t base = appendPolygon();
-      for (uint32_t i = 1; i + 1 < s.polygon.count; ++i)
-        setupTriangleFrom(c, s.records, {base, base + i, base + i + 1}, p.provoking, s.triangles);
+      for (uint32_t i = 1; i + 1 < chunk.polygon.count; ++i)
+        setupTriangleFrom(c, chunk, {base, base + i, base + i + 1}, p.provoking);
     } else if (p.vertexCount == 2) {
       std::array<uint32_t, 2> v = {p.vertex[0], p.vertex[1]};
-      ClipOutcome o = clipper.clipLine(record(v[0]), record(v[1]), s.polygon);
+      ClipOutcome o = clipper.clipLine(record(v[0]), record(v[1]), chunk.polygon);
       if (o == ClipOutcome::Culled) continue;
       if (o == ClipOutcome::Clipped) {
         uint32_t base = appendPolygon();
@@ -119,7 +139,7 @@ void setupPrimitives(const SetupContext& c, Renderer::Scratch& s) {
       WindowVertex b = toWindow(record(v[1]), c.call.state.viewport, c.call.state.depthRange);
       std::array<SetupTriangle, 2> parts;
       uint32_t n = setupLine(a, b, raster.lineWidth, v[0], v[1], p.provoking, c.scissor, parts);
-      s.triangles.insert(s.triangles.end(), parts.begin(), parts.begin() + n);
+      chunk.triangles.insert(chunk.triangles.end(), parts.begin(), parts.begin() + n);
     } else {
       if (!clipper.isPointVisible(record(p.vertex[0]))) continue;
       float size = raster.pointSize;
@@ -127,9 +147,65 @@ void setupPrimitives(const SetupContext& c, Renderer::Scratch& s) {
       WindowVertex center = toWindow(record(p.vertex[0]), c.call.state.viewport, c.call.state.depthRange);
       std::array<SetupTriangle, 2> parts;
       uint32_t n = setupPoint(center, std::max(size, 1.0f), p.vertex[0], c.scissor, parts);
-      s.triangles.insert(s.triangles.end(), parts.begin(), parts.begin() + n);
+      chunk.triangles.insert(chunk.triangles.end(), parts.begin(), parts.begin() + n);
     }
   }
+}
+
+// Set-up of every primitive in `chunks` parts on as many threads, then the clipped vertices
+// appended to the records in part order and the parts binned (in parallel again). Triangles
+// and records come out as a single thread would make them.
+uint64_t setupAndBin(const SetupContext& c, Renderer::Scratch& s, unsigned threads) {
+  const uint32_t stride = c.layout.clip.stride();
+  const unsigned chunks = chunkCount(threads, s.primitives.size(), 4096);
+  if (s.chunks.size() < chunks) s.chunks.resize(chunks);
+  runChunks(s.primitives.size(), chunks, 1, [&](unsigned k, size_t begin, size_t end) {
+    setupPrimitives(c, std::span(s.primitives).subspan(begin, end - begin), s.chunks[k]);
+  });
+  // Chunk k's clipped vertex shaded + i becomes record bases[k] + i.
+  const uint32_t shaded = uint32_t(s.records.size() / stride);
+  std::vector<uint32_t> bases(chunks);
+  for (unsigned k = 0; k < chunks; ++k) {
+    bases[k] = uint32_t(s.records.size() / stride);
+    s.records.insert(s.records.end(), s.chunks[k].extraRecords.begin(), s.chunks[k].extraRecords.end());
+  }
+  s.rasterizer->resetBins(chunks);
+  runChunks(chunks, chunks, 1, [&](unsigned k, size_t, size_t) {
+    const uint32_t shift = bases[k] - shaded;
+    for (SetupTriangle& t : s.chunks[k].triangles)
+      for (uint32_t& v : t.vertex)
+        if (v >= shaded) v += shift;
+    s.rasterizer->binChunk(k, s.chunks[k].triangles);
+  });
+  uint64_t triangles = 0;
+  for (unsigned k = 0; k < chunks; ++k) triangles += s.chunks[k].triangles.size();
+  return triangles;
+}
+
+// Vertex stage: vertices 0 .. shadeCount-1 of every instance, in parts of whole batches on up
+// to `threads` threads, each with its own stage. Reports the failure of the lowest part.
+interp::RunResult shadeVertices(const DrawCall& call, uint32_t shadeCount, uint32_t instances, unsigned threads,
+                                uint64_t budget, VertexOutputLayout& layout, std::vector<float>& records) {
+  const ShaderProgram& program = *call.program;
+  const std::vector<VertexAttribute> attributes = fetchAttributes(call, *program.vertex);
+  const unsigned chunks = chunkCount(threads, shadeCount, 4096);
+  std::vector<interp::RunResult> results(chunks);
+  std::vector<std::unique_ptr<VertexStage>> stages(chunks);
+  for (auto& stage : stages) {
+    stage = std::make_unique<VertexStage>(program.vertex);
+    stage->batch().setInstructionBudget(budget);
+    bindResources(stage->batch(), call.vertexUniforms, call.vertexImages);
+  }
+  layout = stages[0]->layout();
+  // A vertex whose shader never writes gl_Position is at the clip-space origin, w = 0: the
+  // clipper's w guard then drops it.
+  records.assign(size_t(shadeCount) * instances * layout.clip.stride(), 0.0f);
+  runChunks(shadeCount, chunks, interp::kLanes, [&](unsigned k, size_t begin, size_t end) {
+    results[k] = stages[k]->shadeRange(attributes, shadeCount, instances, uint32_t(begin), uint32_t(end), records.data());
+  });
+  for (const interp::RunResult& r : results)
+    if (!r.ok) return r;
+  return {};
 }
 
 // One worker's share of the fragment work: its own batch, quads and counters.
@@ -144,7 +220,6 @@ struct TileWorker {
 struct FragmentContext {
   const DrawCall& call;
   const Rasterizer& rasterizer;
-  const std::vector<SetupTriangle>& triangles;
   const std::vector<float>& records;
   uint32_t stride;
   Framebuffer& framebuffer;
@@ -171,7 +246,7 @@ bool shadeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger, c
   std::array<QuadBarycentrics, interp::kQuadsPerBatch> bary;  // by quad; filled for i < count
   std::array<uint32_t, interp::kQuadsPerBatch> quadOf;          // by slot: which quad it holds
   // All barycentrics first: the four evaluations are independent, so their divisions overlap.
-  for (uint32_t i = 0; i < count; ++i) evaluateQuad(c.triangles[quads[i].triangle], quads[i].x, quads[i].y, bary[i]);
+  for (uint32_t i = 0; i < count; ++i) evaluateQuad(*quads[i].triangle, quads[i].x, quads[i].y, bary[i]);
   uint32_t slots = 0;
   for (uint32_t i = 0; i < count; ++i) {
     const Quad& q = quads[i];
@@ -180,7 +255,7 @@ bool shadeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger, c
     if (!mask) continue;
     coverage[slots] = uint8_t(mask);
     quadOf[slots] = i;
-    stage.loadQuad(slots, c.triangles[q.triangle], q, bary[i], c.records.data(), c.stride);
+    stage.loadQuad(slots, *q.triangle, q, bary[i], c.records.data(), c.stride);
     ++slots;
   }
   if (!slots) return true;
@@ -232,7 +307,7 @@ bool shadeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger, c
 
 void shadeTile(const FragmentContext& c, TileWorker& w, uint32_t tile) {
   w.quads.clear();
-  c.rasterizer.rasterizeTile(tile, c.triangles, w.quads);
+  c.rasterizer.rasterizeTile(tile, w.quads);
   OutputMerger merger(c.call.state, c.framebuffer);
   for (size_t i = 0; i < w.quads.size(); i += interp::kQuadsPerBatch) {
     uint32_t count = static_cast<uint32_t>(std::min<size_t>(interp::kQuadsPerBatch, w.quads.size() - i));
@@ -258,10 +333,9 @@ struct FragmentInputs {
 // fragment counts to `result` and reports the failure of the lowest failing tile.
 void shadeFragments(const FragmentInputs& in, DrawResult& result) {
   const DrawCall& call = in.call;
-  Rasterizer rasterizer(in.framebuffer.width(), in.framebuffer.height());
-  rasterizer.binTriangles(in.scratch.triangles);
+  const Rasterizer& rasterizer = *in.scratch.rasterizer;  // binned by setupAndBin
   const interp::Module& fs = *in.program.fragment;
-  FragmentContext fc{call, rasterizer, in.scratch.triangles, in.scratch.records, in.layout.clip.stride(), in.framebuffer,
+  FragmentContext fc{call, rasterizer, in.scratch.records, in.layout.clip.stride(), in.framebuffer,
                      call.state.depth.testEnable && !fs.writesFragDepth && !fs.usesDiscard, in.overdraw};
   const unsigned workers = std::min<unsigned>(in.threads, std::max(1u, rasterizer.tileCount()));
   std::vector<TileWorker> tileWorkers(workers);
@@ -315,9 +389,6 @@ DrawResult Renderer::draw(const DrawCall& call, Framebuffer& framebuffer) {
   const ShaderProgram& program = *call.program;
   Scratch& s = *scratch_;
   // Vertex stage: shade every vertex the draw can reference, once.
-  VertexStage vertexStage(program.vertex);
-  vertexStage.batch().setInstructionBudget(budget_);
-  bindResources(vertexStage.batch(), call.vertexUniforms, call.vertexImages);
   s.vertexIds.clear();
   uint32_t shadeCount = 0;
   if (call.indices.empty()) {
@@ -330,7 +401,8 @@ DrawResult Renderer::draw(const DrawCall& call, Framebuffer& framebuffer) {
   }
   // Instances: vertex v of instance i is record i * shadeCount + v.
   const uint32_t instances = call.instanceCount;
-  interp::RunResult vr = vertexStage.run(fetchAttributes(call, *program.vertex), shadeCount, s.records, instances);
+  VertexOutputLayout layout;
+  interp::RunResult vr = shadeVertices(call, shadeCount, instances, threads_, budget_, layout, s.records);
   if (!vr.ok) {
     result.ok = false;
     result.error = describeFailure(*program.vertex, vr, "vertex");
@@ -340,7 +412,6 @@ DrawResult Renderer::draw(const DrawCall& call, Framebuffer& framebuffer) {
   shadeCount *= instances;  // every record from here on
   result.stats.verticesShaded = shadeCount;
   // Legacy user clip planes read gl_ClipVertex into clip distances (clip_vertex.hpp).
-  VertexOutputLayout layout = vertexStage.layout();
   applyClipVertex(call.clipPlanes, call.state.raster.clipDistancesEnabled, writesClipDistance(program.vertexShader),
                   shadeCount, layout, s.records);
   clampVertexColors(layout, shadeCount, s.records);  // GL_CLAMP_VERTEX_COLOR (vertex_color_clamp.hpp)
@@ -354,13 +425,14 @@ DrawResult Renderer::draw(const DrawCall& call, Framebuffer& framebuffer) {
     assemblePrimitives(call.state.topology, call.state.raster.provokingVertex, ids, s.primitives);
   }
   result.stats.primitivesAssembled = s.primitives.size();
-  SetupContext setup{call, layout,
-                     makeScissor(framebuffer.width(), framebuffer.height(), call.state.viewport)};
+  SetupContext setup{call, layout, makeScissor(framebuffer.width(), framebuffer.height(), call.state.viewport),
+                     s.records};
+  if (!s.rasterizer || s.rasterizer->width() != framebuffer.width() || s.rasterizer->height() != framebuffer.height())
+    s.rasterizer.emplace(framebuffer.width(), framebuffer.height());
   NoPerspectiveClipping noPerspective(layout, program.vertexShader.reflection);
   noPerspective.premultiply(s.records, shadeCount);
-  setupPrimitives(setup, s);
+  result.stats.trianglesRasterized = setupAndBin(setup, s, threads_);
   noPerspective.restore(s.records, shadeCount);
-  result.stats.trianglesRasterized = s.triangles.size();
   // Rasterization and the fragment stage, tile by tile.
   shadeFragments({call, program, layout, s, framebuffer, threads_, budget_, overdraw_}, result);
   return result;

@@ -85,7 +85,7 @@ void VertexStage::fillInputs(const std::vector<VertexAttribute>& attributes, uin
   }
 }
 
-void VertexStage::readOutputs(uint32_t first, uint32_t count, size_t recordBase, std::vector<float>& records) const {
+void VertexStage::readOutputs(uint32_t first, uint32_t count, size_t recordBase, float* records) const {
   using interp::kLanes;
   const uint32_t stride = layout_.clip.stride();
   auto copy = [&](const interp::InterfaceVariable* v, uint32_t firstWord, uint32_t words, uint32_t offset) {
@@ -103,13 +103,18 @@ void VertexStage::readOutputs(uint32_t first, uint32_t count, size_t recordBase,
 
 interp::RunResult VertexStage::run(const std::vector<VertexAttribute>& attributes, uint32_t vertexCount,
                                    std::vector<float>& records, uint32_t instanceCount) {
-  using interp::kLanes;
   // A vertex whose shader never writes gl_Position is at the clip-space origin, w = 0: the
   // clipper's w guard then drops it.
   records.assign(size_t(vertexCount) * instanceCount * layout_.clip.stride(), 0.0f);
+  return shadeRange(attributes, vertexCount, instanceCount, 0, vertexCount, records.data());
+}
+
+interp::RunResult VertexStage::shadeRange(const std::vector<VertexAttribute>& attributes, uint32_t vertexCount,
+                                          uint32_t instanceCount, uint32_t begin, uint32_t end, float* records) {
+  using interp::kLanes;
   for (uint32_t instance = 0; instance < instanceCount; ++instance)
-    for (uint32_t first = 0; first < vertexCount; first += uint32_t(kLanes)) {
-      uint32_t count = std::min(uint32_t(kLanes), vertexCount - first);
+    for (uint32_t first = begin; first < end; first += uint32_t(kLanes)) {
+      uint32_t count = std::min(uint32_t(kLanes), end - first);
       fillInputs(attributes, first, count, instance);
       interp::LaneMask lanes = count == kLanes ? interp::kAllLanes : (1u << count) - 1u;
       interp::RunResult r = batch_.run(lanes);

@@ -55,10 +55,15 @@ class VertexStage {
   // returns its error.
   interp::RunResult run(const std::vector<VertexAttribute>& attributes, uint32_t vertexCount,
                         std::vector<float>& records, uint32_t instanceCount = 1);
+  // The part of run() for vertices begin .. end-1 of every instance, into `records` already
+  // sized (and zeroed) for all of them: disjoint ranges can be shaded on separate threads,
+  // each by its own VertexStage.
+  interp::RunResult shadeRange(const std::vector<VertexAttribute>& attributes, uint32_t vertexCount,
+                               uint32_t instanceCount, uint32_t begin, uint32_t end, float* records);
 
  private:
   void fillInputs(const std::vector<VertexAttribute>& attributes, uint32_t first, uint32_t count, uint32_t instance);
-  void readOutputs(uint32_t first, uint32_t count, size_t recordBase, std::vector<float>& records) const;
+  void readOutputs(uint32_t first, uint32_t count, size_t recordBase, float* records) const;
 
   std::shared_ptr<const interp::Module> module_;
   interp::Batch batch_;

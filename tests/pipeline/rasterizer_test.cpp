@@ -21,7 +21,7 @@ std::map<std::pair<int, int>, int> coverageOf(const std::vector<SetupTriangle>& 
   Rasterizer r(w, h);
   r.binTriangles(tris);
   std::vector<Quad> quads;
-  r.rasterizeAll(tris, quads);
+  r.rasterizeAll(quads);
   std::map<std::pair<int, int>, int> count;
   for (const Quad& q : quads)
     for (uint32_t lane = 0; lane < 4; ++lane)
@@ -160,12 +160,12 @@ TEST(Rasterizer, QuadLayoutAndCoverageMask) {
   auto tris = one({wv(3.2f, 5.2f), wv(3.8f, 5.2f), wv(3.5f, 5.8f)});
   r.binTriangles(tris);
   std::vector<Quad> quads;
-  r.rasterizeAll(tris, quads);
+  r.rasterizeAll(quads);
   ASSERT_EQ(quads.size(), 1u);
   EXPECT_EQ(quads[0].x, 2);
   EXPECT_EQ(quads[0].y, 4);
   EXPECT_EQ(quads[0].coverage, 0b1000);
-  EXPECT_EQ(quads[0].triangle, 0u);
+  EXPECT_EQ(quads[0].triangle, &tris[0]);
 }
 
 TEST(Rasterizer, ScissorLimitsCoverage) {

@@ -149,9 +149,9 @@ struct PhongScene {
   float shininess = 40.0f;
 };
 
-void preparePhong(PhongScene& s, uint32_t size) {
+void preparePhong(PhongScene& s, uint32_t size, uint32_t rings = 24, float distance = 3.0f) {
   s.program = makeProgram(kPhongVs, kPhongFs);
-  s.mesh = makeUvSphere(24, 48);
+  s.mesh = makeUvSphere(rings, 2 * rings);
   DrawCall& call = s.call;
   call.program = &s.program;
   AttributeStream pos = stream("aPosition", 0, 3), nrm = stream("aNormal", 1, 3);
@@ -163,7 +163,7 @@ void preparePhong(PhongScene& s, uint32_t size) {
   call.indices = s.mesh.indices;
   call.state.viewport = {0, 0, float(size), float(size)};
   call.state.depth.testEnable = true;
-  glm::mat4 modelView = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -3));
+  glm::mat4 modelView = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -distance));
   glm::mat4 projection = glm::perspective(0.8f, 1.0f, 0.5f, 10.0f);
   frontend::UniformData vu(s.program.vertexShader.reflection), fu(s.program.fragmentShader.reflection);
   EXPECT_TRUE(vu.set("uModelView", std::span<const float>(glm::value_ptr(modelView), 16)));
@@ -215,6 +215,39 @@ TEST(Renderer, ImageIsByteIdenticalForAnyThreadCount) {
     std::vector<uint8_t> bytes = fb.colorTarget(0).readRgba8();
     if (reference.empty()) reference = bytes;
     else EXPECT_EQ(bytes, reference) << threads << " threads";
+  }
+}
+
+// Large draws are shaded, clipped, set up and binned in parts on several threads; the parts
+// must join into exactly the single-thread result. A 37k-triangle sphere 1.2 from the eye
+// crosses the near plane (0.5) and the sides of the frustum, so clipping adds vertices in
+// every part.
+TEST(Renderer, ClippedLargeDrawIsByteIdenticalForAnyThreadCount) {
+  PhongScene s;
+  preparePhong(s, 128, 96, 1.2f);
+  ASSERT_TRUE(s.program.vertex);
+  ASSERT_GT(s.mesh.indices.size() / 3, 3u * 8192u);  // enough primitives for three set-up parts
+  std::vector<uint8_t> reference;
+  std::vector<float> referenceDepth;
+  DrawStats referenceStats;
+  for (unsigned threads : {1u, 2u, 3u}) {
+    Framebuffer fb({128, 128, {ColorFormat::Rgba8Unorm}, true});
+    fb.clearColor(glm::vec4(0.2f));
+    fb.clearDepth(1.0f);
+    Renderer renderer(threads);
+    DrawResult r = renderer.draw(s.call, fb);
+    ASSERT_TRUE(r.ok) << r.error;
+    std::vector<uint8_t> bytes = fb.colorTarget(0).readRgba8();
+    std::vector<float> depth(fb.depthBuffer().values().begin(), fb.depthBuffer().values().end());
+    if (reference.empty()) {
+      reference = bytes, referenceDepth = depth, referenceStats = r.stats;
+      EXPECT_GT(r.stats.fragmentsWritten, 128u * 128u / 2);  // the sphere fills most of the view
+      continue;
+    }
+    EXPECT_EQ(bytes, reference) << threads << " threads";
+    EXPECT_EQ(depth, referenceDepth) << threads << " threads";
+    EXPECT_EQ(r.stats.trianglesRasterized, referenceStats.trianglesRasterized) << threads << " threads";
+    EXPECT_EQ(r.stats.fragmentsShaded, referenceStats.fragmentsShaded) << threads << " threads";
   }
 }
 
