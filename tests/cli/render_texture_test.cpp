@@ -198,6 +198,22 @@ TEST(RenderTexture, SamplerArrayElementsAndVertexTextureFetch) {
   EXPECT_EQ(pixel(lifted, 16, 8), glm::vec3(255, 255, 255)) << "it rose by a quarter of the image";
 }
 
+// A sampler inside a struct is bound by its GLSL path, and the struct's data members are set
+// beside it with --set.
+TEST(RenderTexture, SamplersInsideStructsAreBoundByTheirPath) {
+  std::string frag = writeTemp("layers.frag", "#version 330 core\nin vec2 vUv;\nstruct Layer { vec4 tint; sampler2D tex; };\n"
+                                              "uniform Layer layers[2];\nout vec4 color;\n"
+                                              "vec4 shade(Layer l) { return texture(l.tex, vUv) * l.tint; }\n"
+                                              "void main() { color = vUv.x < 0.5 ? shade(layers[0]) : shade(layers[1]); }\n");
+  std::string out;
+  pl::PngImage image = renderTo(frag + " \"--texture=layers[0].tex=rgbw\" \"--texture=layers[1].tex=checkerboard\""
+                                       " --set layers[0].tint=1,1,0.5,1 --set layers[1].tint=1,1,1,1 --filter nearest --size 16x16",
+                                "layers.png", &out);
+  EXPECT_EQ(pixel(image, 0, 0), glm::vec3(0, 0, 128));  // rgbw's blue top-left quadrant, halved
+  EXPECT_EQ(pixel(image, 8, 15), glm::vec3(0, 0, 0));   // the checkerboard's black tile
+  EXPECT_EQ(out.find("warning"), std::string::npos) << out;
+}
+
 TEST(RenderTexture, TextureSizesFeedTheResolutionUniforms) {
   std::string png = writeRgbwPng("rgbw_size.png");  // 2x2
   std::string toy = writeTemp("size_toy.frag",
