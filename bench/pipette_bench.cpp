@@ -21,6 +21,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "bench/allocation_counter.hpp"
 #include "bench/llvmpipe_renderer.hpp"
 #include "frontend/uniform_data.hpp"
 #include "pipeline/mesh.hpp"
@@ -88,6 +89,7 @@ struct Measurement {
   std::vector<uint8_t> pixels;
   std::string error;
   long peakRssKb = 0;
+  double allocationsPerFrame = 0;  // operator new calls per steady-state frame (all threads)
 };
 
 Measurement measurePipette(const Config& c, const Scene& s) {
@@ -123,7 +125,10 @@ Measurement measurePipette(const Config& c, const Scene& s) {
   pipeline::Framebuffer fb({c.width, c.height, {pipeline::ColorFormat::Rgba8Unorm}, true});
   pipeline::Renderer renderer(c.threads);
   std::vector<double> times;
+  times.reserve(c.frames);  // so the bench's own bookkeeping allocates nothing between frames
+  uint64_t allocationsAfterWarmUp = 0, allocationsAtEnd = 0;
   for (uint32_t f = 0; f <= c.frames; ++f) {  // frame 0 warms caches and allocations
+    if (f == 1) allocationsAfterWarmUp = bench::allocationCount();
     auto start = std::chrono::steady_clock::now();
     fb.clearColor(glm::vec4(0.1f, 0.1f, 0.12f, 1.0f));
     fb.clearDepth(1.0f);
@@ -135,7 +140,9 @@ Measurement measurePipette(const Config& c, const Scene& s) {
     }
     if (f) times.push_back(ms);
   }
+  allocationsAtEnd = bench::allocationCount();
   m.ms = median(times);
+  if (c.frames) m.allocationsPerFrame = double(allocationsAtEnd - allocationsAfterWarmUp) / c.frames;
   m.pixels = fb.colorTarget(0).readRgba8();
   struct rusage usage;
   getrusage(RUSAGE_SELF, &usage);
@@ -268,7 +275,9 @@ int main(int argc, char** argv) {
                          "[--size WxH] [--frames N] [--json] [--no-llvmpipe]\n");
     return 2;
   }
-  if (!json) std::printf("%-8s %8s %7s %12s %12s %7s %10s\n", "scene", "tris", "threads", "pipette ms", "llvmpipe ms", "ratio", "mismatch");
+  if (!json)
+    std::printf("%-8s %8s %7s %12s %12s %7s %10s %12s\n", "scene", "tris", "threads", "pipette ms", "llvmpipe ms",
+                "ratio", "mismatch", "allocs/frame");
   for (const Config& c : configs) {
     Scene s = makeScene(c);
     Measurement p = measurePipette(c, s);
@@ -279,12 +288,13 @@ int main(int argc, char** argv) {
     double ratio = l.ms > 0 ? p.ms / l.ms : 0;
     if (json)
       std::printf("{\"scene\": \"%s\", \"tris\": %zu, \"threads\": %u, \"pipette_ms\": %.2f, \"llvmpipe_ms\": %.2f, "
-                  "\"ratio\": %.2f, \"mismatched_pixels\": %llu, \"pipette_peak_rss_mb\": %.1f}\n",
+                  "\"ratio\": %.2f, \"mismatched_pixels\": %llu, \"pipette_peak_rss_mb\": %.1f, "
+                  "\"pipette_allocations_per_frame\": %.1f}\n",
                   c.scene.c_str(), s.mesh.triangleCount(), c.threads, p.ms, l.ms, ratio,
-                  (unsigned long long)mismatch, p.peakRssKb / 1024.0);
+                  (unsigned long long)mismatch, p.peakRssKb / 1024.0, p.allocationsPerFrame);
     else
-      std::printf("%-8s %8zu %7u %12.2f %12.2f %7.2f %10llu\n", c.scene.c_str(), s.mesh.triangleCount(), c.threads,
-                  p.ms, l.ms, ratio, (unsigned long long)mismatch);
+      std::printf("%-8s %8zu %7u %12.2f %12.2f %7.2f %10llu %12.1f\n", c.scene.c_str(), s.mesh.triangleCount(),
+                  c.threads, p.ms, l.ms, ratio, (unsigned long long)mismatch, p.allocationsPerFrame);
     std::fflush(stdout);
   }
   return 0;

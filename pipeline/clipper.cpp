@@ -24,7 +24,10 @@ constexpr double kMinW = 1e-6;
 
 }  // namespace
 
-Clipper::Clipper(ClipVertexLayout layout, uint8_t enabledClipDistances) : layout_(layout) {
+Clipper::Clipper(ClipVertexLayout layout, uint8_t enabledClipDistances) { reset(layout, enabledClipDistances); }
+
+void Clipper::reset(ClipVertexLayout layout, uint8_t enabledClipDistances) {
+  layout_ = layout;
   planeMask_ = (1u << kFirstUserPlane) - 1u;
   for (uint32_t i = 0; i < layout.clipDistanceCount && i < kMaxClipDistances; ++i)
     if ((enabledClipDistances >> i) & 1u) planeMask_ |= 1u << (kFirstUserPlane + i);

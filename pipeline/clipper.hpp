@@ -43,6 +43,8 @@ class Clipper {
  public:
   // `enabledClipDistances`: bit i enables gl_ClipDistance[i] (ignored past clipDistanceCount).
   Clipper(ClipVertexLayout layout, uint8_t enabledClipDistances);
+  // The same for another draw, keeping the buffers (a steady stream of draws allocates nothing).
+  void reset(ClipVertexLayout layout, uint8_t enabledClipDistances);
 
   // Clips triangle v0 v1 v2, keeping its winding order. A Clipped result is a convex polygon of
   // 3..kMaxClippedVertices vertices, to be fanned from its vertex 0.

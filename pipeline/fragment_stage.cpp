@@ -45,6 +45,14 @@ FragmentStage::FragmentStage(std::shared_ptr<const interp::Module> module, const
   bindVaryings(vertexLayout, link, raster);
 }
 
+void FragmentStage::rebind(const VertexOutputLayout& vertexLayout, const frontend::LinkResult& link,
+                           const RasterState& raster) {
+  twoSided_ = raster.twoSidedColor;
+  varyings_.clear();  // keeps its capacity: a draw allocates nothing here
+  coefficientsOf_ = nullptr;
+  bindVaryings(vertexLayout, link, raster);
+}
+
 void FragmentStage::bindVaryings(const VertexOutputLayout& layout, const frontend::LinkResult& link,
                                  const RasterState& raster) {
   auto recordOffset = [&](int32_t baseVertexLocation, int32_t delta) -> int32_t {

@@ -24,6 +24,9 @@ class FragmentStage {
                 const frontend::LinkResult& link, const RasterState& raster);
 
   interp::Batch& batch() { return batch_; }
+  // For the next draw with the same shader: the varyings fed from `vertexLayout` and the
+  // raster state's shade model and two-sided colour, as the constructor sets them.
+  void rebind(const VertexOutputLayout& vertexLayout, const frontend::LinkResult& link, const RasterState& raster);
   const interp::Module& module() const { return *module_; }
 
   // Loads quad `q` of primitive `t`, with its barycentrics `b` (evaluateQuad), into quad slot

@@ -4,8 +4,9 @@
 #pragma once
 #include <algorithm>
 #include <cstddef>
-#include <thread>
-#include <vector>
+#include <utility>
+
+#include "pipeline/worker_pool.hpp"
 
 namespace pipette::pipeline {
 
@@ -27,22 +28,19 @@ inline std::pair<size_t, size_t> chunkRange(size_t count, unsigned chunks, unsig
   return {boundary(k), boundary(k + 1)};
 }
 
-// Runs f(k, begin, end) for every chunk k < chunks; chunk 0 on the calling thread.
+// Runs f(k, begin, end) for every chunk k < chunks: on the pool's threads (chunk 0 on the
+// calling one), or one after the other without a pool.
 template <class F>
-void runChunks(size_t count, unsigned chunks, size_t alignment, F&& f) {
-  if (chunks <= 1) {
-    f(0u, size_t(0), count);
+void runChunks(WorkerPool* pool, size_t count, unsigned chunks, size_t alignment, F&& f) {
+  auto chunk = [&](unsigned k) {
+    auto [begin, end] = chunkRange(count, chunks, k, alignment);
+    f(k, begin, end);
+  };
+  if (pool && chunks > 1 && chunks <= pool->size()) {
+    pool->run(chunks, chunk);
     return;
   }
-  std::vector<std::thread> threads;
-  threads.reserve(chunks - 1);
-  for (unsigned k = 1; k < chunks; ++k) {
-    auto [begin, end] = chunkRange(count, chunks, k, alignment);
-    threads.emplace_back([&f, k, begin, end] { f(k, begin, end); });
-  }
-  auto [begin, end] = chunkRange(count, chunks, 0, alignment);
-  f(0u, begin, end);
-  for (std::thread& t : threads) t.join();
+  for (unsigned k = 0; k < chunks; ++k) chunk(k);
 }
 
 }  // namespace pipette::pipeline

@@ -9,7 +9,6 @@
 #include <span>
 #include <bit>
 #include <cstring>
-#include <thread>
 
 #include "pipeline/clip_vertex.hpp"
 #include "pipeline/clipper.hpp"
@@ -33,14 +32,36 @@ struct SetupChunk {
   std::vector<SetupTriangle> triangles;
   std::vector<float> extraRecords;
   ClippedPolygon polygon;
+  std::optional<Clipper> clipper;
 };
 
+// One worker's share of the fragment work: its own batch, quads and counters.
+struct TileWorker {
+  std::unique_ptr<FragmentStage> stage;
+  std::vector<Quad> quads;
+  DrawStats stats;
+  uint32_t failedTile = ~0u;
+  std::string error;
+};
+
+// Everything a draw needs beyond its inputs, kept from draw to draw so that a steady stream
+// of draws allocates nothing: arrays keep their capacity, and the shader stages (with their
+// interpreter batches) are reused while the program stays the same.
 struct Renderer::Scratch {
+  std::unique_ptr<WorkerPool> pool;  // started by the first draw that has use for it
+  std::vector<VertexAttribute> attributes;
+  std::vector<std::unique_ptr<VertexStage>> vertexStages;  // one per vertex part
+  const interp::Module* vertexModule = nullptr;             // whose vertexStages are
+  std::vector<interp::RunResult> vertexResults;
+  VertexOutputLayout layout;
   std::vector<float> records;
   std::vector<uint32_t> vertexIds;
   std::vector<AssembledPrimitive> primitives;
-  std::vector<SetupChunk> chunks;  // kept across draws for their capacity
+  std::vector<SetupChunk> chunks;
+  std::vector<uint32_t> chunkBases;
   std::optional<Rasterizer> rasterizer;
+  std::vector<TileWorker> tileWorkers;
+  const interp::Module* fragmentModule = nullptr;  // whose tileWorkers' stages are
 };
 
 namespace {
@@ -64,22 +85,27 @@ bool writesClipDistance(const frontend::CompiledShader& vs) {
 }
 
 // Streams bound to vertex shader inputs: by name when the input exists, else by location.
-std::vector<VertexAttribute> fetchAttributes(const DrawCall& call, const interp::Module& vs) {
-  std::vector<VertexAttribute> out;
+// Fills `out` in place, so its arrays keep their capacity from the previous draw.
+void fetchAttributes(const DrawCall& call, const interp::Module& vs, std::vector<VertexAttribute>& out) {
+  size_t n = 0;
   for (const AttributeStream& s : call.attributes) {
     int32_t location = s.location;
     if (!s.name.empty())
       if (const interp::InterfaceVariable* in = vs.findInput(s.name)) location = in->location;
     if (location < 0) continue;
-    VertexAttribute a;
+    if (out.size() <= n) out.emplace_back();
+    VertexAttribute& a = out[n++];
     a.location = location;
     a.components = s.components;
-    if (s.integer) a.words.assign(s.ints.begin(), s.ints.end());
-    else a = VertexAttribute::fromFloats(location, s.components, s.floats);
     a.divisor = s.divisor;
-    out.push_back(std::move(a));
+    if (s.integer) {
+      a.words.assign(s.ints.begin(), s.ints.end());
+    } else {
+      a.words.resize(s.floats.size());
+      std::memcpy(a.words.data(), s.floats.data(), s.floats.size() * sizeof(float));  // float bits
+    }
   }
-  return out;
+  out.resize(n);
 }
 
 struct SetupContext {
@@ -109,7 +135,9 @@ void setupTriangleFrom(const SetupContext& c, SetupChunk& chunk, std::array<uint
 void setupPrimitives(const SetupContext& c, std::span<const AssembledPrimitive> primitives, SetupChunk& chunk) {
   const uint32_t stride = c.layout.clip.stride();
   const RasterState& raster = c.call.state.raster;
-  Clipper clipper(c.layout.clip, raster.clipDistancesEnabled);
+  if (chunk.clipper) chunk.clipper->reset(c.layout.clip, raster.clipDistancesEnabled);
+  else chunk.clipper.emplace(c.layout.clip, raster.clipDistancesEnabled);
+  Clipper& clipper = *chunk.clipper;
   auto record = [&](uint32_t v) { return recordOf(c, chunk, v); };
   auto appendPolygon = [&]() {
     uint32_t base = static_cast<uint32_t>((c.records.size() + chunk.extraRecords.size()) / stride);
@@ -159,18 +187,19 @@ uint64_t setupAndBin(const SetupContext& c, Renderer::Scratch& s, unsigned threa
   const uint32_t stride = c.layout.clip.stride();
   const unsigned chunks = chunkCount(threads, s.primitives.size(), 4096);
   if (s.chunks.size() < chunks) s.chunks.resize(chunks);
-  runChunks(s.primitives.size(), chunks, 1, [&](unsigned k, size_t begin, size_t end) {
+  runChunks(s.pool.get(), s.primitives.size(), chunks, 1, [&](unsigned k, size_t begin, size_t end) {
     setupPrimitives(c, std::span(s.primitives).subspan(begin, end - begin), s.chunks[k]);
   });
   // Chunk k's clipped vertex shaded + i becomes record bases[k] + i.
   const uint32_t shaded = uint32_t(s.records.size() / stride);
-  std::vector<uint32_t> bases(chunks);
+  std::vector<uint32_t>& bases = s.chunkBases;
+  bases.resize(chunks);
   for (unsigned k = 0; k < chunks; ++k) {
     bases[k] = uint32_t(s.records.size() / stride);
     s.records.insert(s.records.end(), s.chunks[k].extraRecords.begin(), s.chunks[k].extraRecords.end());
   }
   s.rasterizer->resetBins(chunks);
-  runChunks(chunks, chunks, 1, [&](unsigned k, size_t, size_t) {
+  runChunks(s.pool.get(), chunks, chunks, 1, [&](unsigned k, size_t, size_t) {
     const uint32_t shift = bases[k] - shaded;
     for (SetupTriangle& t : s.chunks[k].triangles)
       for (uint32_t& v : t.vertex)
@@ -185,37 +214,32 @@ uint64_t setupAndBin(const SetupContext& c, Renderer::Scratch& s, unsigned threa
 // Vertex stage: vertices 0 .. shadeCount-1 of every instance, in parts of whole batches on up
 // to `threads` threads, each with its own stage. Reports the failure of the lowest part.
 interp::RunResult shadeVertices(const DrawCall& call, uint32_t shadeCount, uint32_t instances, unsigned threads,
-                                uint64_t budget, VertexOutputLayout& layout, std::vector<float>& records) {
+                                uint64_t budget, Renderer::Scratch& s) {
   const ShaderProgram& program = *call.program;
-  const std::vector<VertexAttribute> attributes = fetchAttributes(call, *program.vertex);
+  fetchAttributes(call, *program.vertex, s.attributes);
   const unsigned chunks = chunkCount(threads, shadeCount, 4096);
-  std::vector<interp::RunResult> results(chunks);
-  std::vector<std::unique_ptr<VertexStage>> stages(chunks);
-  for (auto& stage : stages) {
-    stage = std::make_unique<VertexStage>(program.vertex);
-    stage->batch().setInstructionBudget(budget);
-    bindResources(stage->batch(), call.vertexUniforms, call.vertexImages);
+  if (s.vertexModule != program.vertex.get()) {  // another shader: new stages
+    s.vertexStages.clear();
+    s.vertexModule = program.vertex.get();
   }
-  layout = stages[0]->layout();
+  while (s.vertexStages.size() < chunks) s.vertexStages.push_back(std::make_unique<VertexStage>(program.vertex));
+  for (unsigned k = 0; k < chunks; ++k) {
+    s.vertexStages[k]->batch().setInstructionBudget(budget);
+    bindResources(s.vertexStages[k]->batch(), call.vertexUniforms, call.vertexImages);
+  }
+  s.vertexResults.resize(chunks);
+  s.layout = s.vertexStages[0]->layout();
   // A vertex whose shader never writes gl_Position is at the clip-space origin, w = 0: the
   // clipper's w guard then drops it.
-  records.assign(size_t(shadeCount) * instances * layout.clip.stride(), 0.0f);
-  runChunks(shadeCount, chunks, interp::kLanes, [&](unsigned k, size_t begin, size_t end) {
-    results[k] = stages[k]->shadeRange(attributes, shadeCount, instances, uint32_t(begin), uint32_t(end), records.data());
+  s.records.assign(size_t(shadeCount) * instances * s.layout.clip.stride(), 0.0f);
+  runChunks(s.pool.get(), shadeCount, chunks, interp::kLanes, [&](unsigned k, size_t begin, size_t end) {
+    s.vertexResults[k] = s.vertexStages[k]->shadeRange(s.attributes, shadeCount, instances, uint32_t(begin),
+                                                       uint32_t(end), s.records.data());
   });
-  for (const interp::RunResult& r : results)
+  for (const interp::RunResult& r : s.vertexResults)
     if (!r.ok) return r;
   return {};
 }
-
-// One worker's share of the fragment work: its own batch, quads and counters.
-struct TileWorker {
-  std::unique_ptr<FragmentStage> stage;
-  std::vector<Quad> quads;
-  DrawStats stats;
-  uint32_t failedTile = ~0u;
-  std::string error;
-};
 
 struct FragmentContext {
   const DrawCall& call;
@@ -338,31 +362,39 @@ void shadeFragments(const FragmentInputs& in, DrawResult& result) {
   FragmentContext fc{call, rasterizer, in.scratch.records, in.layout.clip.stride(), in.framebuffer,
                      call.state.depth.testEnable && !fs.writesFragDepth && !fs.usesDiscard, in.overdraw};
   const unsigned workers = std::min<unsigned>(in.threads, std::max(1u, rasterizer.tileCount()));
-  std::vector<TileWorker> tileWorkers(workers);
-  for (TileWorker& w : tileWorkers) {
-    w.stage = std::make_unique<FragmentStage>(in.program.fragment, in.layout, in.program.link, call.state.raster);
+  Renderer::Scratch& s = in.scratch;
+  if (s.fragmentModule != in.program.fragment.get()) {  // another shader: new stages
+    s.tileWorkers.clear();
+    s.fragmentModule = in.program.fragment.get();
+  }
+  if (s.tileWorkers.size() < workers) s.tileWorkers.resize(workers);
+  for (unsigned k = 0; k < workers; ++k) {
+    TileWorker& w = s.tileWorkers[k];
+    if (!w.stage) w.stage = std::make_unique<FragmentStage>(in.program.fragment, in.layout, in.program.link, call.state.raster);
+    else w.stage->rebind(in.layout, in.program.link, call.state.raster);
     w.stage->batch().setInstructionBudget(in.budget);
     bindResources(w.stage->batch(), call.fragmentUniforms, call.fragmentImages);
+    w.stats = {};
+    w.failedTile = ~0u;
+    w.error.clear();
   }
+  std::vector<TileWorker>& tileWorkers = s.tileWorkers;
   std::atomic<uint32_t> nextTile{0};
   std::atomic<bool> failed{false};
-  auto work = [&](TileWorker& w) {
+  auto work = [&](unsigned k) {
+    TileWorker& w = tileWorkers[k];
     for (uint32_t tile; !failed && (tile = nextTile++) < rasterizer.tileCount();) {
       shadeTile(fc, w, tile);
       if (w.failedTile != ~0u) failed = true;
     }
   };
-  if (workers == 1) {
-    work(tileWorkers[0]);
-  } else {
-    std::vector<std::thread> threads;
-    for (unsigned i = 1; i < workers; ++i) threads.emplace_back(work, std::ref(tileWorkers[i]));
-    work(tileWorkers[0]);
-    for (std::thread& t : threads) t.join();
-  }
+  if (workers > 1 && s.pool) s.pool->run(workers, work);
+  else
+    for (unsigned k = 0; k < workers; ++k) work(k);
   // Report the failure of the lowest tile, so the message does not depend on thread timing.
   const TileWorker* first = nullptr;
-  for (const TileWorker& w : tileWorkers) {
+  for (unsigned k = 0; k < workers; ++k) {
+    const TileWorker& w = tileWorkers[k];
     result.stats.fragmentsShaded += w.stats.fragmentsShaded;
     result.stats.fragmentsWritten += w.stats.fragmentsWritten;
     if (w.failedTile != ~0u && (!first || w.failedTile < first->failedTile)) first = &w;
@@ -401,8 +433,9 @@ DrawResult Renderer::draw(const DrawCall& call, Framebuffer& framebuffer) {
   }
   // Instances: vertex v of instance i is record i * shadeCount + v.
   const uint32_t instances = call.instanceCount;
-  VertexOutputLayout layout;
-  interp::RunResult vr = shadeVertices(call, shadeCount, instances, threads_, budget_, layout, s.records);
+  if (threads_ > 1 && !s.pool) s.pool = std::make_unique<WorkerPool>(threads_);
+  interp::RunResult vr = shadeVertices(call, shadeCount, instances, threads_, budget_, s);
+  VertexOutputLayout& layout = s.layout;
   if (!vr.ok) {
     result.ok = false;
     result.error = describeFailure(*program.vertex, vr, "vertex");
