@@ -6,10 +6,12 @@
 #include <algorithm>
 #include <set>
 
+#include "frontend/do_while_scope.hpp"
 #include "frontend/glsl_tokens.hpp"
 #include "frontend/legacy_builtins.hpp"
 #include "frontend/legacy_texture_wrappers.hpp"
 #include "frontend/shadow_depth_mode.hpp"
+#include "frontend/unsized_array_initializers.hpp"
 
 namespace pipette::frontend {
 
@@ -140,6 +142,8 @@ LoweringPlan planLowering(const VersionDirective& version, ShaderStage stage, st
   UsageScan scan = scanUsage(tokens);
   DepthModeLookups depthModes = findDepthModeLookups(tokens);
   plan.insertions = sizeUnsizedUniformArrays(tokens);
+  std::vector<SourceInsertion> braces = scopeDoWhileBodies(tokens);
+  plan.insertions.insert(plan.insertions.end(), braces.begin(), braces.end());
   std::set<const LegacyBuiltin*> used;
   for (const LegacyBuiltin& b : legacyBuiltins())
     if (scan.identifiers.count(b.glName) && legacyRole(b, stage) != LegacyRole::None) addWithNeeds(b, used);

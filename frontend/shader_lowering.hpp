@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "frontend/shader_source.hpp"
-#include "frontend/unsized_array_initializers.hpp"
+#include "frontend/source_insertion.hpp"
 #include "frontend/version_directive.hpp"
 
 namespace pipette::frontend {
@@ -19,7 +19,7 @@ struct LoweringPlan {
   int commentOutLine = 0;                // the #version line glslang must not see (forced versions)
   std::string preamble;                  // read by glslang before the student's first line
   std::vector<std::string> legacyNames;  // legacy gl_ names (and functions) the shader uses
-  std::vector<SourceInsertion> insertions;  // array sizes written into the text (never a newline)
+  std::vector<SourceInsertion> insertions;  // array sizes, do-while braces written into the text
 };
 
 // Desktop below 330 (or no #version, or the compatibility profile) is parsed as 330 core;

@@ -10,6 +10,8 @@
 // stand, as they do when a demoted const is used where a constant expression is required.
 #pragma once
 #include <memory>
+#include <optional>
+#include <span>
 #include <vector>
 
 #include "frontend/diagnostic.hpp"

@@ -5,18 +5,12 @@
 // and diagnostics take their columns from the student's own text.
 #pragma once
 #include <span>
-#include <string>
 #include <vector>
 
 #include "frontend/glsl_tokens.hpp"
+#include "frontend/source_insertion.hpp"
 
 namespace pipette::frontend {
-
-// Text inserted at a byte offset of the student's (normalized) source.
-struct SourceInsertion {
-  size_t offset = 0;
-  std::string text;
-};
 
 // For each unsized array in a `uniform` declaration whose initializer is an array constructor
 // (`T[](...)` or `T[N](...)`): the element count (N, or the constructor's argument count) to
