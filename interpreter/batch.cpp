@@ -16,9 +16,11 @@ namespace {
 
 void broadcast(std::vector<uint32_t>& regs, const Module::Init& init) {
   uint32_t* __restrict d = regs.data() + init.reg;
-  for (size_t c = 0; c < init.words.size(); ++c) {
-    const uint32_t value = init.words[c];
-    for (uint32_t l = 0; l < kLanes; ++l) d[c * kLanes + l] = value;
+  const uint32_t* __restrict words = init.words.data();
+  const size_t n = init.words.size();
+  for (size_t c = 0; c < n; ++c) {
+    const uint32_t value = words[c];
+    for (size_t l = 0; l < kLanes; ++l) d[c * kLanes + l] = value;  // size_t: contiguous, vectorized
   }
 }
 

@@ -94,7 +94,13 @@ inline void copyMasked(ExecState& s, uint32_t dst, uint32_t src, uint32_t n, Lan
   uint32_t* d = s.regs + dst;
   const uint32_t* a = s.regs + src;
   if (mask == kAllLanes) {
-    std::memmove(d, a, n * kLanes * 4);
+    // A plain loop rather than memmove when the ranges are apart (always, for distinct values):
+    // n is a handful of components, and the call costs more than the copy.
+    const size_t words = size_t(n) * kLanes;
+    if (d + words <= a || a + words <= d)
+      for (size_t i = 0; i < words; ++i) d[i] = a[i];
+    else if (d != a)
+      std::memmove(d, a, words * 4);
     return;
   }
   uint32_t sel[kLanes];
