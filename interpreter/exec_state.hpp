@@ -107,7 +107,7 @@ inline void copyMasked(ExecState& s, uint32_t dst, uint32_t src, uint32_t n, Lan
   for (uint32_t l = 0; l < kLanes; ++l) sel[l] = laneIn(mask, l) ? ~0u : 0u;
   for (uint32_t c = 0; c < n; ++c)
     for (uint32_t l = 0; l < kLanes; ++l) {
-      uint32_t i = c * kLanes + l;
+      size_t i = c * kLanes + l;  // size_t: a uint32_t index could wrap, which stops vectorization
       d[i] = (a[i] & sel[l]) | (d[i] & ~sel[l]);
     }
 }

@@ -195,7 +195,7 @@ void opLdexp(ExecState& s, const Instruction& in) {
   const float* x = s.creg<float>(in.a);
   const int32_t* e = s.creg<int32_t>(in.b);
   writeLanes<float>(s, in.result, in.n, [=](uint32_t c, uint32_t l) {
-    uint32_t i = c * kLanes + l;
+    size_t i = c * kLanes + l;  // size_t: a uint32_t index could wrap, which stops vectorization
     return std::ldexp(x[i], std::clamp(e[i], -300, 300));
   });
 }

@@ -42,7 +42,7 @@ void ternaryHandler(ExecState& s, const Instruction& in) {
   const T* b = s.creg<T>(in.b);
   const T* c3 = s.creg<T>(in.c);
   writeLanes<R>(s, in.result, in.n, [a, b, c3](uint32_t c, uint32_t l) {
-    uint32_t i = c * kLanes + l;
+    size_t i = c * kLanes + l;  // size_t: a uint32_t index could wrap, which stops vectorization
     return Op::apply(a[i], b[i], c3[i]);
   });
 }

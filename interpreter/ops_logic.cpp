@@ -70,9 +70,9 @@ void opSelect(ExecState& s, const Instruction& in) {
   const uint32_t* cond = s.creg<uint32_t>(in.a);
   const uint32_t* a = s.creg<uint32_t>(in.b);
   const uint32_t* b = s.creg<uint32_t>(in.c);
-  const uint32_t condStride = in.d ? kLanes : 0;
+  const size_t condStride = in.d ? kLanes : 0;
   writeLanes<uint32_t>(s, in.result, in.n, [=](uint32_t c, uint32_t l) {
-    uint32_t i = c * kLanes + l;
+    size_t i = c * kLanes + l;  // size_t: a uint32_t index could wrap, which stops vectorization
     return cond[c * condStride + l] ? a[i] : b[i];
   });
 }
@@ -97,7 +97,7 @@ void opBitFieldInsert(ExecState& s, const Instruction& in) {
   writeLanes<uint32_t>(s, in.result, in.n, [=](uint32_t c, uint32_t l) {
     uint32_t o = offset[l] & 31u, n = count[l];
     uint32_t mask = n >= 32 ? ~0u : ((1u << n) - 1u) << o;
-    uint32_t i = c * kLanes + l;
+    size_t i = c * kLanes + l;  // size_t: a uint32_t index could wrap, which stops vectorization
     return (base[i] & ~mask) | ((insert[i] << o) & mask);
   });
 }
