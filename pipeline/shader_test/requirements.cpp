@@ -11,6 +11,11 @@ namespace {
 
 constexpr int kGlslVersion = 460;  // highest desktop GLSL the frontend compiles
 constexpr int kGlVersion = 45;     // GL version whose limits Pipette reports
+// OpenGL ES: the frontend compiles GLSL ES 1.00 and 3.00-3.20 (precision qualifiers accepted,
+// arithmetic at full 32-bit precision as llvmpipe does), and the runner draws an ES file the
+// way shader_runner does on an ES context (piglit_vertex attributes, no fixed function).
+constexpr int kGlslEsVersion = 320;
+constexpr int kGlEsVersion = 32;
 
 struct Limit {
   const char* name;
@@ -75,10 +80,16 @@ std::string versionText(double v, int scale) {
 std::optional<std::string> checkOne(const Requirement& r) {
   using K = Requirement::Kind;
   switch (r.kind) {
-    case K::GlslEsVersion:
-      return at(r) + "requires GLSL ES " + versionText(r.value, 100) + "; Pipette runs desktop GLSL shader tests only";
-    case K::GlEsVersion:
-      return at(r) + "requires OpenGL ES " + versionText(r.value, 10) + "; Pipette emulates desktop GL";
+    case K::GlslEsVersion: {
+      int want = static_cast<int>(std::lround(r.value * 100));
+      if (compareValues(kGlslEsVersion, r.comparison, want)) return std::nullopt;
+      return at(r) + "requires GLSL ES " + r.comparison + " " + versionText(r.value, 100) + "; Pipette has GLSL ES 3.20";
+    }
+    case K::GlEsVersion: {
+      int want = static_cast<int>(std::lround(r.value * 10));
+      if (compareValues(kGlEsVersion, r.comparison, want)) return std::nullopt;
+      return at(r) + "requires OpenGL ES " + r.comparison + " " + versionText(r.value, 10) + "; Pipette offers OpenGL ES 3.2";
+    }
     case K::GlslVersion: {
       int want = static_cast<int>(std::lround(r.value * 100));
       if (compareValues(kGlslVersion, r.comparison, want)) return std::nullopt;

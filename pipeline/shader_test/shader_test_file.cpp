@@ -107,13 +107,22 @@ int ShaderTestFile::glslVersion() const {
       int v = static_cast<int>(r.value * 100 + 0.5);
       return r.comparison == ">" ? v + 10 : v;
     }
-  return 110;
+  // An ES context with no GLSL requirement compiles a shader without #version as GLSL ES 1.00.
+  return esContext() ? 100 : 110;
+}
+
+bool ShaderTestFile::esContext() const {
+  for (const Requirement& r : requirements)
+    if (r.kind == Requirement::Kind::GlEsVersion || r.kind == Requirement::Kind::GlslEsVersion) return true;
+  return false;
 }
 
 bool ShaderTestFile::glslEs() const {
-  for (const Requirement& r : requirements)
+  for (const Requirement& r : requirements) {
     if (r.kind == Requirement::Kind::GlslEsVersion) return true;
-  return false;
+    if (r.kind == Requirement::Kind::GlslVersion) return false;
+  }
+  return esContext();
 }
 
 ParseResult parseShaderTest(const std::string& path, const std::string& text) {

@@ -63,6 +63,8 @@ struct ShaderTestFile {
   // GLSL version the [require] section asks for (110 when none), and whether it is ES.
   int glslVersion() const;
   bool glslEs() const;
+  // Whether the file asks for an OpenGL ES context (GL ES or GLSL ES in [require]).
+  bool esContext() const;
 };
 
 struct ParseError {

@@ -199,6 +199,16 @@ bool TestRun::vertexInput(const std::string& name) const {
   return program_ && program_->vertexShader.reflection.findInput(name) != nullptr;
 }
 
+// The float vertex input at `location` that is neither built-in nor a lowered legacy name.
+const frontend::StageVariable* TestRun::genericInputAt(int location) const {
+  if (!program_) return nullptr;
+  for (const frontend::StageVariable& v : program_->vertexShader.reflection.inputs)
+    if (v.builtIn.empty() && !v.legacy && v.location == location && v.scalarKind == frontend::ScalarKind::Float &&
+        v.columns == 1 && v.arraySize == 0)
+      return &v;
+  return nullptr;
+}
+
 TestRun::Outcome TestRun::drawRect(const TestCommand& c) {
   if (Outcome o = requireProgram()) return stopped_ = true, o;
   std::vector<float> n(c.numbers.begin(), c.numbers.end());
@@ -213,13 +223,23 @@ TestRun::Outcome TestRun::drawRect(const TestCommand& c) {
   // piglit_draw_rect: a triangle strip (x, y) (x+w, y) (x, y+h) (x+w, y+h) at z = 0, w = 1.
   std::vector<float> verts = {x, y, 0, 1, x + w, y, 0, 1, x, y + h, 0, 1, x + w, y + h, 0, 1};
   std::vector<AttributeStream> streams;
+  // piglit_draw_rect feeds generic attributes 0 (position) and 1 (texture coordinate), which
+  // shader_runner binds to piglit_vertex and piglit_texcoord; a shader that names its inputs
+  // otherwise (`in vec4 vertex;`, common in ES tests) still gets them at those locations
+  // (and in a compatibility context attribute 0 is gl_Vertex).
+  const bool named = vertexInput("piglit_vertex") || vertexInput("pipette_Vertex");
   if (vertexInput("piglit_vertex")) streams.push_back(floatStream("piglit_vertex", 4, verts));
   if (vertexInput("pipette_Vertex")) streams.push_back(floatStream("pipette_Vertex", 4, verts));
+  if (const frontend::StageVariable* at0 = named ? nullptr : genericInputAt(0))
+    streams.push_back(floatStream(at0->name, 4, verts));
   if (c.tex) {
     float tx = n[4], ty = n[5], tw = n[6], th = n[7];
     std::vector<float> tex = {tx, ty, tx + tw, ty, tx, ty + th, tx + tw, ty + th};
+    const bool namedTex = vertexInput("piglit_texcoord") || vertexInput("pipette_MultiTexCoord0");
     if (vertexInput("piglit_texcoord")) streams.push_back(floatStream("piglit_texcoord", 2, tex));
     if (vertexInput("pipette_MultiTexCoord0")) streams.push_back(floatStream("pipette_MultiTexCoord0", 2, tex));
+    if (const frontend::StageVariable* at1 = namedTex || named ? nullptr : genericInputAt(1))
+      streams.push_back(floatStream(at1->name, 2, tex));
   }
   return draw(PrimitiveTopology::TriangleStrip, std::move(streams), 0, 4);
 }

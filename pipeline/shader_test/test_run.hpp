@@ -42,12 +42,13 @@ class TestRun {
   Outcome requireProgram() const;
 
   Outcome draw(pipeline::PrimitiveTopology topology, std::vector<pipeline::AttributeStream> streams,
-               uint32_t first, uint32_t count, std::vector<uint32_t> indices = {});
+               uint32_t first, uint32_t count, std::vector<uint32_t> indices = {}, uint32_t instances = 1);
   void addConstantAttributes(std::vector<pipeline::AttributeStream>& streams, uint32_t vertexCount) const;
   const pipeline::Texture* samplerTexture(const frontend::SamplerBinding& sampler, int element) const;
   std::vector<pipeline::ImageBinding> imageBindings(int stage) const;
   void feedDepthModes(int stage);
   bool vertexInput(const std::string& name) const;
+  const frontend::StageVariable* genericInputAt(int location) const;
   void fail(int line, const std::string& message);
 
   const ShaderTestFile& file_;
