@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace pipette::pipeline {
 
@@ -19,8 +20,11 @@ ColorTarget::ColorTarget(uint32_t width, uint32_t height, ColorFormat format)
 
 void ColorTarget::clear(const glm::vec4& color) {
   if (isUnorm()) {
-    uint8_t c[4] = {toUnorm8(color.r), toUnorm8(color.g), toUnorm8(color.b), toUnorm8(color.a)};
-    for (size_t i = 0; i < bytes_.size(); i += 4) std::copy(c, c + 4, bytes_.begin() + i);
+    const uint8_t c[4] = {toUnorm8(color.r), toUnorm8(color.g), toUnorm8(color.b), toUnorm8(color.a)};
+    uint32_t pixel;  // the four bytes as one word: the loop becomes wide stores
+    std::memcpy(&pixel, c, 4);
+    uint8_t* out = bytes_.data();
+    for (size_t i = 0; i < bytes_.size(); i += 4) std::memcpy(out + i, &pixel, 4);
   } else {
     for (size_t i = 0; i < floats_.size(); i += 4)
       for (int c = 0; c < 4; ++c) floats_[i + c] = color[c];

@@ -39,6 +39,9 @@ namespace {
 
 using i64x4 = int64_t __attribute__((vector_size(32)));
 
+// Rows of a box at most this many quads wide are walked whole, without the interval bounds.
+constexpr int32_t kNarrowBoxQuads = 4;
+
 // floor(a / b) for a >= 0, b > 0 through a double division (an integer one costs several
 // times more) corrected to the exact quotient: a and b are below 2^53, so the estimate is off
 // by at most one.
@@ -75,8 +78,9 @@ void Rasterizer::rasterizeTriangle(const SetupTriangle& t, int32_t x0, int32_t y
     // Each edge is linear along the row, so the quads that can hold coverage form one
     // interval [first, last]: an edge's best value over a quad's four lanes at quad k is
     // row + 2k*stepX + max(stepX, 0) + max(stepY, 0); it must be >= 0 for all three edges.
+    // Narrow boxes skip this: testing their few quads costs less than the three divisions.
     int64_t first = 0, last = lastQuad;
-    for (int e = 0; e < 3 && first <= last; ++e) {
+    for (int e = 0; e < 3 && first <= last && lastQuad >= kNarrowBoxQuads; ++e) {
       const int64_t best = row[e] + std::max<int64_t>(stepX[e], 0) + std::max<int64_t>(stepY[e], 0);
       const int64_t step = 2 * stepX[e];
       if (best >= 0 && step >= 0) continue;
