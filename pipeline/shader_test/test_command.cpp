@@ -113,7 +113,8 @@ std::optional<std::string> parseTestCommand(const std::string& rawLine, int line
     if (i >= w.size()) return "draw arrays needs a primitive mode";
     c->mode = w[i++];
     if (auto e = numbersFrom(w, i, &c->numbers)) return e;
-    if (c->numbers.size() != (c->instanced ? 3u : 2u)) return "draw arrays takes MODE first count";
+    if (c->numbers.size() != (c->instanced ? 3u : 2u))
+      return c->instanced ? "draw arrays instanced takes MODE first count instances" : "draw arrays takes MODE first count";
     return std::nullopt;
   }
   if (first == "uniform") {

@@ -81,8 +81,10 @@ TestRun::Outcome TestRun::drawArrays(const TestCommand& c) {
   for (const ModeName& m : kModes)
     if (c.mode == m.name) mode = &m;
   if (!mode) return stopped_ = true, "unknown drawing mode \"" + c.mode + "\"";
-  if (c.instanced && c.numbers.size() > 2 && c.numbers[2] != 1)
-    return stopped_ = true, std::string("instanced drawing: Pipette's renderer draws one instance (gl_InstanceID 0)");
+  // glDrawArraysInstanced: every instance runs the vertex shader with its gl_InstanceID.
+  const int64_t instances = c.instanced ? int64_t(c.numbers[2]) : 1;
+  if (instances < 0) return stopped_ = true, "draw arrays instanced: the instance count " + std::to_string(instances) + " is negative";
+  if (instances == 0) return std::nullopt;  // GL draws nothing
   // Without [vertex data] no array is enabled: the shader works from gl_VertexID.
   static const VertexData kNoData;
   const VertexData& data = file_.vertexData ? *file_.vertexData : kNoData;
@@ -101,7 +103,7 @@ TestRun::Outcome TestRun::drawArrays(const TestCommand& c) {
     for (int64_t i = 0; i < count; ++i) indices.push_back(uint32_t(first + i));
     indices.push_back(uint32_t(first));
   }
-  return draw(mode->topology, std::move(streams), uint32_t(first), uint32_t(count), std::move(indices));
+  return draw(mode->topology, std::move(streams), uint32_t(first), uint32_t(count), std::move(indices), uint32_t(instances));
 }
 
 // Attributes with no array read their current value (glColor, glNormal, ...).
@@ -165,7 +167,7 @@ void TestRun::feedDepthModes(int stage) {
 }
 
 TestRun::Outcome TestRun::draw(PrimitiveTopology topology, std::vector<AttributeStream> streams, uint32_t first,
-                               uint32_t count, std::vector<uint32_t> indices) {
+                               uint32_t count, std::vector<uint32_t> indices, uint32_t instances) {
   uint32_t vertices = first + count;
   for (uint32_t i : indices) vertices = std::max(vertices, i + 1);
   addConstantAttributes(streams, vertices);
@@ -175,6 +177,7 @@ TestRun::Outcome TestRun::draw(PrimitiveTopology topology, std::vector<Attribute
   call.indices = std::move(indices);
   call.firstVertex = call.indices.empty() ? first : 0;
   call.vertexCount = call.indices.empty() ? count : uint32_t(call.indices.size());
+  call.instanceCount = instances;
   call.state.topology = topology;
   call.state.raster.cullMode = cull_;
   call.state.raster.clipDistancesEnabled = legacy_.clipPlanesEnabled();
