@@ -66,6 +66,40 @@ const DecorationMap* decorationsOf(const SpirvInfo& info, uint32_t id) {
   return it == info.decorations.end() ? nullptr : &it->second;
 }
 
+// A user interface block (`out Blk { ... } ifc[2];`, GLSL 1.50 4.3.7), one entry per member
+// and element, named "Blk.member" / "Blk[1].member": blocks match between stages by block
+// name, not instance name, and a member may share its name with a loose varying. Members
+// take consecutive locations from the block's (or their own explicit one), as the
+// interpreter lays them out.
+void addUserBlock(const SpirvInfo& info, const SpirvVariable& var, uint32_t blockType, uint32_t elements,
+                  std::vector<StageVariable>& out) {
+  const SpirvType* t = info.type(blockType);
+  const DecorationMap* varDecorations = decorationsOf(info, var.id);
+  int next = -1;
+  if (const auto* l = info.decoration(var.id, dec::kLocation); l && !l->empty()) next = static_cast<int>((*l)[0]);
+  const bool used = info.usedVariables.count(var.id) > 0;
+  auto members = info.usedMembers.find(var.id);
+  const std::string blockName = info.name(blockType);
+  for (uint32_t e = 0; e < std::max<uint32_t>(elements, 1); ++e)
+    for (uint32_t m = 0; m < t->members.size(); ++m) {
+      auto md = info.memberDecorations.find({blockType, m});
+      StageVariable v = describeVariable(info, t->members[m], info.memberName(blockType, m),
+                                         md == info.memberDecorations.end() ? nullptr : &md->second);
+      if (v.interpolation == Interpolation::Smooth) {  // a qualifier on the whole block
+        StageVariable whole;
+        fillInterpolation(varDecorations, whole);
+        v.interpolation = whole.interpolation;
+      }
+      v.name = blockName + (elements ? "[" + std::to_string(e) + "]" : "") + "." + v.name;
+      v.displayName = v.name;
+      if (v.location < 0) v.location = next;
+      if (v.location >= 0) next = v.location + v.locationCount;
+      v.variableId = var.id, v.memberIndex = static_cast<int>(m);
+      v.used = used && (members == info.usedMembers.end() || members->second.count(m));
+      out.push_back(std::move(v));
+    }
+}
+
 // One interface variable; an interface block (gl_PerVertex) contributes one entry per member.
 void addInterfaceVariable(const SpirvInfo& info, const SpirvVariable& var, std::vector<StageVariable>& out) {
   const SpirvType* pointer = info.type(var.pointerType);
@@ -73,6 +107,14 @@ void addInterfaceVariable(const SpirvInfo& info, const SpirvVariable& var, std::
   uint32_t typeId = pointer->element;
   const SpirvType* t = info.type(typeId);
   bool used = info.usedVariables.count(var.id) > 0;
+  auto userBlock = [&](uint32_t id) {
+    const SpirvType* b = info.type(id);
+    return b && b->op == kTypeStruct && !b->members.empty() && info.decoration(id, dec::kBlock) &&
+           !info.memberDecoration(id, 0, dec::kBuiltIn);
+  };
+  if (userBlock(typeId)) return addUserBlock(info, var, typeId, 0, out);
+  if (t && t->op == kTypeArray && t->count > 0 && userBlock(t->element))
+    return addUserBlock(info, var, t->element, t->count, out);
   if (t && t->op == kTypeStruct && info.decoration(typeId, dec::kBlock)) {
     auto members = info.usedMembers.find(var.id);
     for (uint32_t m = 0; m < t->members.size(); ++m) {

@@ -4,6 +4,8 @@
 // gl_SecondaryColor read gl_FrontColor/gl_BackColor (front/back chosen by facing).
 #include "frontend/stage_linker.hpp"
 
+#include <algorithm>
+
 #include "frontend/closest_name.hpp"
 #include "frontend/glsl_tokens.hpp"
 #include "frontend/source_text.hpp"
@@ -109,6 +111,37 @@ void reportUnwritten(const CompiledShader& vs, const CompiledShader& fs, const S
   r.diagnostics.push_back(note);
 }
 
+// The block name of a user interface block member ("Blk" of "Blk[1].x"), else empty.
+std::string blockOf(const StageVariable& v) {
+  if (v.memberIndex < 0 || !v.builtIn.empty()) return "";
+  return v.name.substr(0, v.name.find_first_of(".["));
+}
+
+// GLSL 1.50 4.3.7: blocks of one name in both stages must have the same members, in the same
+// order, of the same types (used or not).
+void checkBlocks(const CompiledShader& vs, const CompiledShader& fs, LinkResult& r) {
+  auto members = [](const CompiledShader& s, const std::string& block) {
+    std::vector<const StageVariable*> list;
+    for (const StageVariable& v : s.stage == ShaderStage::Vertex ? s.reflection.outputs : s.reflection.inputs)
+      if (blockOf(v) == block) list.push_back(&v);
+    return list;
+  };
+  std::vector<std::string> seen;
+  for (const StageVariable& in : fs.reflection.inputs) {
+    std::string block = blockOf(in);
+    if (block.empty() || std::find(seen.begin(), seen.end(), block) != seen.end()) continue;
+    seen.push_back(block);
+    std::vector<const StageVariable*> a = members(vs, block), b = members(fs, block);
+    if (a.empty()) continue;  // an unwritten member is reported where it is read
+    bool same = a.size() == b.size();
+    for (size_t i = 0; same && i < a.size(); ++i) same = a[i]->name == b[i]->name && a[i]->typeName == b[i]->typeName;
+    if (same) continue;
+    r.diagnostics.push_back(at(fs, &in, Severity::Error,
+                               "interface block '" + block + "' has different members here than in the vertex shader; "
+                               "a block's members must match in name, type and order"));
+  }
+}
+
 }  // namespace
 
 LinkResult linkStages(const CompiledShader& vs, const CompiledShader& fs) {
@@ -121,9 +154,13 @@ LinkResult linkStages(const CompiledShader& vs, const CompiledShader& fs) {
       continue;
     }
     checkPair(vs, fs, *out, in, r);
-    r.varyings.push_back({in.name, out->name, "", in.location, out->location, -1, in.locationCount,
-                          in.explicitInterpolation || out->explicitInterpolation});
+    VaryingLink link{in.name, out->name, "", in.location, out->location, -1, in.locationCount,
+                     in.explicitInterpolation || out->explicitInterpolation};
+    link.blockMember = !blockOf(in).empty();
+    link.memberInterpolation = in.interpolation;
+    r.varyings.push_back(link);
   }
+  checkBlocks(vs, fs, r);
   r.ok = !hasErrors(r.diagnostics);
   return r;
 }

@@ -21,6 +21,11 @@ struct VaryingLink {
   // An interpolation qualifier written on either side: the legacy colours then ignore
   // glShadeModel (GL 3.x compatibility profile, section 2.14.7 "Flatshading").
   bool explicitInterpolation = false;
+  // A member of a user interface block (fragmentInput "Blk.member", "Blk[1].member"): the
+  // block is one variable to the interpreter, so the fragment stage finds the member by its
+  // location range, and the member's own qualifier gives its interpolation.
+  bool blockMember = false;
+  Interpolation memberInterpolation = Interpolation::Smooth;
 };
 
 struct LinkResult {

@@ -18,9 +18,25 @@ InterpolationMode modeOf(interp::Interpolation i) {
   }
 }
 
+InterpolationMode modeOf(frontend::Interpolation i) {
+  switch (i) {
+    case frontend::Interpolation::Flat: return InterpolationMode::Flat;
+    case frontend::Interpolation::NoPerspective: return InterpolationMode::NoPerspective;
+    default: return InterpolationMode::Smooth;
+  }
+}
+
 // The legacy colours follow glShadeModel(GL_FLAT); user varyings follow their qualifiers.
 bool followsShadeModel(const std::string& name) {
   return name == "pipette_Color" || name == "pipette_SecondaryColor";
+}
+
+// The interface-block member whose fragment locations hold `location` (a block is one
+// variable to the interpreter, its members consecutive slots).
+const frontend::VaryingLink* blockMemberAt(const frontend::LinkResult& link, int32_t location) {
+  for (const frontend::VaryingLink& l : link.varyings)
+    if (l.blockMember && location >= l.fragmentLocation && location < l.fragmentLocation + l.locationCount) return &l;
+  return nullptr;
 }
 
 }  // namespace
@@ -72,6 +88,8 @@ void FragmentStage::bindVaryings(const VertexOutputLayout& layout, const fronten
     for (const frontend::VaryingLink& l : link.varyings)
       if (l.fragmentInput == v.name) found = &l;
     for (const interp::InterfaceVariable::Slot& s : v.slots) {
+      const frontend::VaryingLink* member = found ? nullptr : blockMemberAt(link, s.location);
+      if (member) found = member;
       Varying var;
       var.memoryOffset = v.memoryOffset + s.firstWord * uint32_t(kLanes);
       var.words = s.words;
@@ -82,12 +100,14 @@ void FragmentStage::bindVaryings(const VertexOutputLayout& layout, const fronten
       const bool qualified = v.interpolation != interp::Interpolation::Smooth || (found && found->explicitInterpolation);
       var.mode = (raster.flatShade && followsShadeModel(v.name) && !qualified) ? InterpolationMode::Flat
                                                                                 : modeOf(v.interpolation);
+      if (member) var.mode = modeOf(member->memberInterpolation);
       if (found) {
         int32_t delta = s.location - found->fragmentLocation;
         var.front = recordOffset(found->vertexLocation, delta);
         var.back = recordOffset(found->backVertexLocation, delta);
       }
       varyings_.push_back(var);
+      if (member) found = nullptr;
     }
   }
 }

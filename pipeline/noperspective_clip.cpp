@@ -4,11 +4,21 @@
 
 namespace pipette::pipeline {
 
+namespace {
+
+// A user interface block is one record variable; its members are found by location.
+bool inBlockAt(const frontend::StageVariable& out, int32_t location) {
+  return out.memberIndex >= 0 && out.builtIn.empty() && out.location >= 0 && location >= out.location &&
+         location < out.location + out.locationCount;
+}
+
+}  // namespace
+
 NoPerspectiveClipping::NoPerspectiveClipping(const VertexOutputLayout& layout, const frontend::Reflection& vs)
     : stride_(layout.clip.stride()) {
   for (const VaryingSlot& slot : layout.varyings)
     for (const frontend::StageVariable& out : vs.outputs)
-      if (out.name == slot.name && out.interpolation == frontend::Interpolation::NoPerspective)
+      if (out.interpolation == frontend::Interpolation::NoPerspective && (out.name == slot.name || inBlockAt(out, slot.location)))
         for (uint32_t c = 0; c < slot.words; ++c) offsets_.push_back(slot.offset + c);
 }
 
