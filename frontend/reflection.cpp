@@ -66,6 +66,21 @@ const DecorationMap* decorationsOf(const SpirvInfo& info, uint32_t id) {
   return it == info.decorations.end() ? nullptr : &it->second;
 }
 
+// Locations a value of this type takes as an interface variable (GLSL 4.4 4.4.1: one per
+// scalar or vector, per matrix column, per array element, struct members added up).
+int locationsOf(const SpirvInfo& info, uint32_t typeId) {
+  const SpirvType* t = info.type(typeId);
+  if (!t) return 1;
+  if (t->op == kTypeArray) return static_cast<int>(std::max<uint32_t>(t->count, 1)) * locationsOf(info, t->element);
+  if (t->op == kTypeMatrix) return static_cast<int>(t->count);
+  if (t->op == kTypeStruct) {
+    int n = 0;
+    for (uint32_t m : t->members) n += locationsOf(info, m);
+    return n;
+  }
+  return 1;
+}
+
 // A user interface block (`out Blk { ... } ifc[2];`, GLSL 1.50 4.3.7), one entry per member
 // and element, named "Blk.member" / "Blk[1].member": blocks match between stages by block
 // name, not instance name, and a member may share its name with a loose varying. Members
@@ -92,6 +107,7 @@ void addUserBlock(const SpirvInfo& info, const SpirvVariable& var, uint32_t bloc
       }
       v.name = blockName + (elements ? "[" + std::to_string(e) + "]" : "") + "." + v.name;
       v.displayName = v.name;
+      v.locationCount = locationsOf(info, t->members[m]);  // struct members count in full
       if (v.location < 0) v.location = next;
       if (v.location >= 0) next = v.location + v.locationCount;
       v.variableId = var.id, v.memberIndex = static_cast<int>(m);
