@@ -2,6 +2,8 @@
 // invocations. Constants are broadcast once here; uniform bytes are unpacked on bind.
 #include "interpreter/batch.hpp"
 
+#include <algorithm>
+
 #include <cstring>
 #if defined(__SSE__)
 #include <xmmintrin.h>
@@ -61,6 +63,15 @@ void Batch::bindBuffer(uint32_t set, uint32_t binding, std::span<const std::byte
       for (uint32_t l = 0; l < kLanes; ++l) d[l] = value;
     }
   }
+}
+
+void Batch::unbindAll() {
+  for (const BufferVariable& b : module_->buffers)
+    for (const BufferVariable::Copy& c : b.copies) {
+      uint32_t* d = regs_.data() + b.memoryOffset + c.word * kLanes;
+      for (uint32_t l = 0; l < kLanes; ++l) d[l] = 0;
+    }
+  std::fill(images_.begin(), images_.end(), nullptr);
 }
 
 void Batch::bindImage(uint32_t set, uint32_t binding, uint32_t arrayIndex,

@@ -35,6 +35,10 @@ class Batch {
   // Missing bytes read as zero. Unpacked into every lane now, so bind before run().
   void bindBuffer(uint32_t set, uint32_t binding, std::span<const std::byte> bytes);
   void bindImage(uint32_t set, uint32_t binding, uint32_t arrayIndex, const SampledImage* image);
+  // Back to the state of a new batch: every buffer reads as zero and no image is bound. A
+  // batch reused for another draw calls this first, so nothing the last draw bound (a texture
+  // since destroyed, a uniform it set) leaks into this one.
+  void unbindAll();
 
   // Direct access to register-file words: component c of lane l of the variable at `offset`
   // is words(offset)[c*kLanes + l]. Used to fill inputs and read outputs.

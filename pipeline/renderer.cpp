@@ -1,14 +1,15 @@
-// Renderer::draw(): the pipeline in stage order. Vertex stage and primitive set-up run on the
-// calling thread; tiles are shaded by `threads` workers, each with its own interpreter batch.
-// Within a tile, quads are shaded and merged in submission order, four quads per batch.
+// Renderer::draw(): the pipeline in stage order. Each phase runs on the renderer's threads:
+// vertices and primitives in contiguous parts joined in order, tiles handed out one at a time
+// to workers with their own interpreter batches. Within a tile, quads are shaded and merged in
+// submission order, four quads per batch, so the image is the same for any thread count.
 #include "pipeline/renderer.hpp"
 
 #include <algorithm>
 #include <atomic>
-#include <optional>
-#include <span>
 #include <bit>
 #include <cstring>
+#include <optional>
+#include <span>
 
 #include "pipeline/clip_vertex.hpp"
 #include "pipeline/clipper.hpp"
@@ -71,8 +72,10 @@ std::string describeFailure(const interp::Module& module, const interp::RunResul
   return (where.empty() ? std::string(stage) + " shader" : where) + ": " + r.error;
 }
 
+// Stages are reused from draw to draw: what the last draw bound is dropped first.
 void bindResources(interp::Batch& batch, const std::vector<UniformBinding>& uniforms,
                    const std::vector<ImageBinding>& images) {
+  batch.unbindAll();
   for (const UniformBinding& u : uniforms)
     batch.bindBuffer(u.set, u.binding, std::as_bytes(std::span<const uint8_t>(u.bytes)));
   for (const ImageBinding& i : images) batch.bindImage(i.set, i.binding, i.arrayIndex, i.image);

@@ -82,6 +82,32 @@ TEST(Renderer, FullScreenStripCoversEveryPixelOnce) {
     }
 }
 
+// A renderer keeps its shader stages from draw to draw; a uniform bound by one draw must not
+// leak into the next draw of the same program that binds none (it reads zero, as in a new one).
+TEST(Renderer, ReusedStagesForgetTheLastDrawsBindings) {
+  ShaderProgram p = makeProgram(kFlatVs, R"(#version 330 core
+in vec3 vColor;
+uniform vec4 uTint;
+out vec4 fragColor;
+void main() { fragColor = uTint; }
+)");
+  ASSERT_TRUE(p.vertex);
+  Renderer renderer;
+  frontend::UniformData tint(p.fragmentShader.reflection);
+  const float red[4] = {1, 0, 0, 1};
+  ASSERT_TRUE(tint.set("uTint", std::span<const float>(red, 4)));
+  for (int draw = 0; draw < 2; ++draw) {
+    Framebuffer fb({8, 8, {ColorFormat::Rgba8Unorm}, false});
+    fb.clearColor(glm::vec4(0.0f, 0.0f, 1.0f, 1.0f));
+    DrawCall call = quadDraw(p, 0.0f, {0, 1, 0});
+    call.state.viewport = {0, 0, 8, 8};
+    if (draw == 0) call.fragmentUniforms = {uniforms(tint)};
+    ASSERT_TRUE(renderer.draw(call, fb).ok);
+    glm::vec4 c = fb.colorTarget(0).loadPixel(3, 3);
+    EXPECT_EQ(c, draw == 0 ? glm::vec4(1, 0, 0, 1) : glm::vec4(0, 0, 0, 0)) << "draw " << draw;
+  }
+}
+
 TEST(Renderer, DepthTestKeepsTheNearerSurfaceInEitherOrder) {
   ShaderProgram p = makeProgram(kFlatVs, kFlatFs);
   ASSERT_TRUE(p.vertex);
