@@ -40,6 +40,25 @@ const StageVariable* outputNamed(const CompiledShader& vs, std::string_view name
   return nullptr;
 }
 
+// The interpolation qualifier as written: none, smooth, flat or noperspective. For the legacy
+// colours "none" differs from "smooth" (none follows glShadeModel).
+std::string writtenQualifier(const StageVariable& v) {
+  return v.explicitInterpolation ? interpolationName(v.interpolation) : "unqualified";
+}
+
+// GLSL 1.30 4.3.7: gl_Color's qualifier must be the one of each of gl_FrontColor and
+// gl_BackColor the vertex shader writes (and likewise for the secondary colours), as Mesa
+// checks when both are used.
+void checkLegacyColorQualifier(const CompiledShader& vs, const CompiledShader& fs, const StageVariable& out,
+                               const StageVariable& in, LinkResult& r) {
+  if (writtenQualifier(out) == writtenQualifier(in)) return;
+  r.diagnostics.push_back(at(fs, &in, Severity::Error,
+                             "'" + in.displayName + "' is " + writtenQualifier(in) + " here but '" + out.displayName +
+                                 "' is " + writtenQualifier(out) +
+                                 " in the vertex shader; the interpolation qualifiers must match"));
+  r.diagnostics.push_back(at(vs, &out, Severity::Note, "'" + out.displayName + "' is declared here"));
+}
+
 // gl_Color / gl_SecondaryColor in the fragment shader: fed by the front and back colours.
 bool linkLegacyColor(const CompiledShader& vs, const CompiledShader& fs, const StageVariable& in, LinkResult& r) {
   bool secondary = in.name == "pipette_SecondaryColor";
@@ -52,6 +71,10 @@ bool linkLegacyColor(const CompiledShader& vs, const CompiledShader& fs, const S
                                    (secondary ? "gl_FrontSecondaryColor nor gl_BackSecondaryColor" : "gl_FrontColor nor gl_BackColor") +
                                    "; its value is undefined"));
     return true;
+  }
+  if (in.used) {
+    for (const StageVariable* out : {front, back})
+      if (out && out->used) checkLegacyColorQualifier(vs, fs, *out, in, r);
   }
   VaryingLink link{in.name, front ? front->name : back->name, front && back ? back->name : "",
                    in.location, front ? front->location : back->location, front && back ? back->location : -1, 1};

@@ -39,13 +39,15 @@ const VaryingLink* linkFor(const LinkResult& r, const std::string& fragmentInput
 }  // namespace
 
 // SPIR-V has no decoration for `smooth`; the link records whether a qualifier was written, so
-// that a redeclared `smooth out vec4 gl_FrontColor` wins over glShadeModel(GL_FLAT).
+// that a redeclared `smooth out vec4 gl_FrontColor` wins over glShadeModel(GL_FLAT). (The
+// fragment shader's gl_Color must then say smooth too; see the qualifier-match test below.)
 TEST(StageLinker, RecordsWrittenInterpolationQualifiers) {
   LinkResult r = link(R"(#version 130
 smooth out vec4 gl_FrontColor;
 out vec4 vPlain;
 void main() { gl_FrontColor = gl_Color; vPlain = gl_Color; gl_Position = gl_Vertex; }
 )", R"(#version 130
+smooth in vec4 gl_Color;
 in vec4 vPlain;
 void main() { gl_FragColor = gl_Color + vPlain; }
 )");
@@ -175,6 +177,43 @@ TEST(StageLinker, ExamplePairsLink) {
     EXPECT_TRUE(r.ok) << name << "\n" << formatDiagnostics(r.diagnostics);
     EXPECT_TRUE(r.diagnostics.empty()) << name << "\n" << formatDiagnostics(r.diagnostics);
   }
+}
+
+}  // namespace pipette::frontend::test
+
+namespace pipette::frontend::test {
+
+// GLSL 1.30 4.3.7 as Mesa checks it: a redeclared gl_Color's qualifier must be the one of the
+// gl_BackColor the vertex shader writes; "unqualified" differs from "smooth" for the colours.
+TEST(StageLinker, LegacyColorQualifierMustMatchTheWrittenColor) {
+  const char* vs = "#version 130\nvoid main() { gl_Position = vec4(0); gl_BackColor = vec4(0); }\n";
+  LinkResult r = link(vs, "#version 130\nsmooth in vec4 gl_Color;\nout vec4 c;\nvoid main() { c = gl_Color; }\n");
+  EXPECT_FALSE(r.ok);
+  ASSERT_FALSE(r.diagnostics.empty());
+  EXPECT_NE(r.diagnostics[0].message.find("'gl_Color' is smooth here but 'gl_BackColor' is unqualified"),
+            std::string::npos)
+      << r.diagnostics[0].message;
+  LinkResult same = link("#version 130\nflat out vec4 gl_BackColor;\n"
+                         "void main() { gl_Position = vec4(0); gl_BackColor = vec4(0); }\n",
+                         "#version 130\nflat in vec4 gl_Color;\nout vec4 c;\nvoid main() { c = gl_Color; }\n");
+  EXPECT_TRUE(same.ok) << formatDiagnostics(same.diagnostics);
+}
+
+// Interface blocks match by block name; members are named Blk.member and take consecutive
+// locations; a block with other members in the other stage does not link.
+TEST(StageLinker, InterfaceBlocksMatchByBlockName) {
+  const char* vs = "#version 150\nout Blk { vec4 a; mat2 m; flat int i; } vsOut;\n"
+                   "void main() { vsOut.a = vec4(1); vsOut.m = mat2(1); vsOut.i = 1; gl_Position = vec4(0); }\n";
+  LinkResult r = link(vs, "#version 150\nin Blk { vec4 a; mat2 m; flat int i; } fsIn;\nout vec4 c;\n"
+                          "void main() { c = fsIn.a + vec4(fsIn.m[1], 0, fsIn.i); }\n");
+  ASSERT_TRUE(r.ok) << formatDiagnostics(r.diagnostics);
+  const VaryingLink* i = linkFor(r, "Blk.i");
+  ASSERT_NE(i, nullptr);
+  EXPECT_TRUE(i->blockMember);
+  EXPECT_EQ(i->memberInterpolation, Interpolation::Flat);
+  EXPECT_EQ(i->fragmentLocation - linkFor(r, "Blk.a")->fragmentLocation, 3);  // a, then m's two columns
+  LinkResult other = link(vs, "#version 150\nin Blk { vec4 a; mat2 m; } fsIn;\nout vec4 c;\nvoid main() { c = fsIn.a; }\n");
+  EXPECT_FALSE(other.ok);
 }
 
 }  // namespace pipette::frontend::test
