@@ -31,13 +31,24 @@ inline f32x4 evaluatePlane(const PlaneEquation& p, f32x4 dx, f32x4 dy) {
   return splat(p.value) + splat(p.dx) * dx + splat(p.dy) * dy;
 }
 
-// Evaluates at the pixel centres (x + 1/2, y + 1/2) of the quad at (quadX, quadY), the four
-// lanes at once. Inline: it runs for every quad.
-inline void evaluateQuad(const SetupTriangle& t, int32_t quadX, int32_t quadY, QuadBarycentrics& out) {
-  // Offsets from the reference vertex are small, which keeps the float planes precise.
-  f32x4 dx = (splat(float(quadX)) + kQuadLaneOffsetX) + splat(0.5f) - splat(t.refX);
-  f32x4 dy = (splat(float(quadY)) + kQuadLaneOffsetY) + splat(0.5f) - splat(t.refY);
-  f32x4 l1 = evaluatePlane(t.lambda1, dx, dy), l2 = evaluatePlane(t.lambda2, dx, dy);
+// The offsets of the quad's pixel centres (x + 1/2, y + 1/2) from the triangle's reference
+// vertex; small offsets keep the float planes precise.
+struct QuadOffsets {
+  f32x4 dx, dy;
+};
+inline QuadOffsets quadOffsets(const SetupTriangle& t, int32_t quadX, int32_t quadY) {
+  return {(splat(float(quadX)) + kQuadLaneOffsetX) + splat(0.5f) - splat(t.refX),
+          (splat(float(quadY)) + kQuadLaneOffsetY) + splat(0.5f) - splat(t.refY)};
+}
+
+// Window z at the quad's pixel centres: all the early depth test needs, so quads it rejects
+// skip the rest of evaluateQuad.
+inline f32x4 quadDepth(const SetupTriangle& t, const QuadOffsets& o) { return evaluatePlane(t.z, o.dx, o.dy); }
+
+// The barycentrics and 1/w at the quad's pixel centres, the four lanes at once; `out.z` is
+// left to quadDepth. Inline: it runs for every quad.
+inline void evaluateBarycentrics(const SetupTriangle& t, const QuadOffsets& o, QuadBarycentrics& out) {
+  f32x4 l1 = evaluatePlane(t.lambda1, o.dx, o.dy), l2 = evaluatePlane(t.lambda2, o.dx, o.dy);
   f32x4 l0 = splat(1.0f) - l1 - l2;
   out.linear = {l0, l1, l2};
   f32x4 q0 = l0 * splat(t.vertexOneOverW[0]), q1 = l1 * splat(t.vertexOneOverW[1]);
@@ -45,8 +56,14 @@ inline void evaluateQuad(const SetupTriangle& t, int32_t quadX, int32_t quadY, Q
   f32x4 sum = q0 + q1 + q2;  // the 1/w plane, from the same barycentrics
   f32x4 inv = sum != splat(0.0f) ? splat(1.0f) / sum : splat(0.0f);
   out.perspective = {q0 * inv, q1 * inv, q2 * inv};
-  out.z = evaluatePlane(t.z, dx, dy);
   out.oneOverW = sum;
+}
+
+// Everything at once, for the quad at (quadX, quadY) (x, y even).
+inline void evaluateQuad(const SetupTriangle& t, int32_t quadX, int32_t quadY, QuadBarycentrics& out) {
+  const QuadOffsets o = quadOffsets(t, quadX, quadY);
+  evaluateBarycentrics(t, o, out);
+  out.z = quadDepth(t, o);
 }
 
 // Interpolates `count` components. v[i] points at the varyings of the triangle's vertex i

@@ -34,7 +34,7 @@ class OutputMerger {
   // testDepth on the four pixels of the quad at (x, y) (x, y even; lanes as quadLaneX/Y),
   // for the lanes in `mask`; returns the lanes that pass. The lanes are distinct pixels, so
   // testing them together is the same as testing them one after the other.
-  uint32_t testDepthQuad(int32_t x, int32_t y, f32x4 z, uint32_t mask);
+  [[gnu::always_inline]] uint32_t testDepthQuad(int32_t x, int32_t y, f32x4 z, uint32_t mask);
   // The test alone, without writing (for early depth on a quad before deciding to shade).
   bool wouldPassDepth(uint32_t x, uint32_t y, float z) const;
 
@@ -50,7 +50,7 @@ class OutputMerger {
 };
 
 // Inline: it runs for every quad.
-inline uint32_t OutputMerger::testDepthQuad(int32_t x, int32_t y, f32x4 z, uint32_t mask) {
+[[gnu::always_inline]] inline uint32_t OutputMerger::testDepthQuad(int32_t x, int32_t y, f32x4 z, uint32_t mask) {
   if (!depthTested_ || !mask) return mask;
   DepthBuffer& buffer = framebuffer_.depthBuffer();
   if (uint32_t(x) + 1 >= buffer.width() || uint32_t(y) + 1 >= buffer.height()) {

@@ -270,19 +270,23 @@ u32x4 packRgba8(const float* output, uint32_t slot) {
 bool shadeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger, const Quad* quads, uint32_t count) {
   FragmentStage& stage = *w.stage;
   std::array<uint8_t, interp::kQuadsPerBatch> coverage{};
-  std::array<QuadBarycentrics, interp::kQuadsPerBatch> bary;  // by quad; filled for i < count
+  std::array<QuadBarycentrics, interp::kQuadsPerBatch> bary;  // by slot; filled for slots < `slots`
   std::array<uint32_t, interp::kQuadsPerBatch> quadOf;          // by slot: which quad it holds
-  // All barycentrics first: the four evaluations are independent, so their divisions overlap.
-  for (uint32_t i = 0; i < count; ++i) evaluateQuad(*quads[i].triangle, quads[i].x, quads[i].y, bary[i]);
   uint32_t slots = 0;
   for (uint32_t i = 0; i < count; ++i) {
     const Quad& q = quads[i];
-    // Early depth: the shader cannot change the outcome, so test (and write) before shading.
-    uint32_t mask = c.earlyDepth ? merger.testDepthQuad(q.x, q.y, bary[i].z, q.coverage) : q.coverage;
+    const SetupTriangle& t = *q.triangle;
+    const QuadOffsets offsets = quadOffsets(t, q.x, q.y);
+    const f32x4 z = quadDepth(t, offsets);
+    // Early depth: the shader cannot change the outcome, so test (and write) before shading;
+    // a rejected quad costs no more than its depth.
+    uint32_t mask = c.earlyDepth ? merger.testDepthQuad(q.x, q.y, z, q.coverage) : q.coverage;
     if (!mask) continue;
+    evaluateBarycentrics(t, offsets, bary[slots]);
+    bary[slots].z = z;
     coverage[slots] = uint8_t(mask);
     quadOf[slots] = i;
-    stage.loadQuad(slots, *q.triangle, q, bary[i], c.records.data(), c.stride);
+    stage.loadQuad(slots, t, q, bary[slots], c.records.data(), c.stride);
     ++slots;
   }
   if (!slots) return true;
@@ -308,7 +312,7 @@ bool shadeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger, c
       for (uint32_t l = 0; l < kQuadLanes; ++l)
         if ((coverage[s] >> l) & 1u) ++(*c.overdraw)[size_t(quadLaneY(q.y, l)) * c.framebuffer.width() + quadLaneX(q.x, l)];
     uint32_t live = coverage[s] & ~(discarded >> (s * kQuadLanes)) & 0xFu;
-    if (!c.earlyDepth) live = merger.testDepthQuad(q.x, q.y, stage.writesDepth() ? stage.depthQuad(s) : bary[quadOf[s]].z, live);
+    if (!c.earlyDepth) live = merger.testDepthQuad(q.x, q.y, stage.writesDepth() ? stage.depthQuad(s) : bary[s].z, live);
     if (!live) continue;
     w.stats.fragmentsWritten += uint32_t(std::popcount(live));
     for (uint32_t target = 0; target < targets; ++target) {
