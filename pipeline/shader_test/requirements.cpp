@@ -11,11 +11,15 @@ namespace {
 
 constexpr int kGlslVersion = 460;  // highest desktop GLSL the frontend compiles
 constexpr int kGlVersion = 45;     // GL version whose limits Pipette reports
-// OpenGL ES: the frontend compiles GLSL ES 1.00 and 3.00-3.20 (precision qualifiers accepted,
+// OpenGL ES: the frontend compiles GLSL ES 1.00 and 3.00 (precision qualifiers accepted,
 // arithmetic at full 32-bit precision as llvmpipe does), and the runner draws an ES file the
-// way shader_runner does on an ES context (piglit_vertex attributes, no fixed function).
-constexpr int kGlslEsVersion = 320;
-constexpr int kGlEsVersion = 32;
+// way shader_runner does on an ES context (generic attributes, no fixed function). ES 3.1 and
+// 3.2 are not offered: what they add (compute, storage buffers, atomic counters, images,
+// geometry and tessellation) Pipette does not run, so their tests skip with that reason
+// rather than fail on it.
+constexpr int kGlslEsVersion = 300;
+constexpr int kGlEsVersion = 30;
+constexpr const char* kNoEs31 = " (no ES 3.1 compute, storage buffers, atomic counters or images)";
 
 struct Limit {
   const char* name;
@@ -83,12 +87,14 @@ std::optional<std::string> checkOne(const Requirement& r) {
     case K::GlslEsVersion: {
       int want = static_cast<int>(std::lround(r.value * 100));
       if (compareValues(kGlslEsVersion, r.comparison, want)) return std::nullopt;
-      return at(r) + "requires GLSL ES " + r.comparison + " " + versionText(r.value, 100) + "; Pipette has GLSL ES 3.20";
+      return at(r) + "requires GLSL ES " + r.comparison + " " + versionText(r.value, 100) +
+             "; Pipette has GLSL ES 3.00" + kNoEs31;
     }
     case K::GlEsVersion: {
       int want = static_cast<int>(std::lround(r.value * 10));
       if (compareValues(kGlEsVersion, r.comparison, want)) return std::nullopt;
-      return at(r) + "requires OpenGL ES " + r.comparison + " " + versionText(r.value, 10) + "; Pipette offers OpenGL ES 3.2";
+      return at(r) + "requires OpenGL ES " + r.comparison + " " + versionText(r.value, 10) +
+             "; Pipette offers OpenGL ES 3.0" + kNoEs31;
     }
     case K::GlslVersion: {
       int want = static_cast<int>(std::lround(r.value * 100));

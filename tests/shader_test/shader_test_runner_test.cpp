@@ -35,6 +35,12 @@ TEST(ShaderTestRunner, UnmetRequirementSkipsWithTheReason) {
   EXPECT_NE(r.message.find("GL_ARB_pipette_imaginary"), std::string::npos) << r.message;
 }
 
+TEST(ShaderTestRunner, EsAboveThreeZeroSkipsWithItsReason) {
+  TestResult r = runShaderTestFile(casePath("skip-es-3.1"));
+  EXPECT_EQ(r.status, TestStatus::Skip);
+  EXPECT_NE(r.message.find("requires OpenGL ES >= 3.1; Pipette offers OpenGL ES 3.0"), std::string::npos) << r.message;
+}
+
 TEST(ShaderTestRunner, CompileErrorIsAnErrorOnTheFileLine) {
   TestResult r = runShaderTestFile(casePath("compile-error"));
   EXPECT_EQ(r.status, TestStatus::Error);
