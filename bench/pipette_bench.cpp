@@ -2,7 +2,8 @@
 // position/normal/colour, depth test on, culling off) with Pipette and with Mesa's llvmpipe in
 // the same run, and reports milliseconds per frame, their ratio, and how many pixels differ.
 // llvmpipe runs in a forked child per configuration, since LP_NUM_THREADS is read once per
-// process. Usage: pipette-bench [--scene flat|gouraud|phong] [--tris N] [--threads N]
+// process. Frame times are the median and the minimum of --frames frames after a warm-up one.
+// Usage: pipette-bench [--scene flat|gouraud|phong] [--tris N] [--threads N]
 // [--size WxH] [--frames N] [--json] [--no-llvmpipe]; no selection runs every configuration.
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -85,7 +86,8 @@ Scene makeScene(const Config& c) {
 }
 
 struct Measurement {
-  double ms = 0;
+  double ms = 0;     // median frame
+  double minMs = 0;  // fastest frame: what other load on the machine disturbs least
   std::vector<uint8_t> pixels;
   std::string error;
   long peakRssKb = 0;
@@ -142,6 +144,7 @@ Measurement measurePipette(const Config& c, const Scene& s) {
   }
   allocationsAtEnd = bench::allocationCount();
   m.ms = median(times);
+  m.minMs = times.empty() ? 0.0 : *std::min_element(times.begin(), times.end());
   if (c.frames) m.allocationsPerFrame = double(allocationsAtEnd - allocationsAfterWarmUp) / c.frames;
   m.pixels = fb.colorTarget(0).readRgba8();
   struct rusage usage;
@@ -157,7 +160,7 @@ void runLlvmpipeChild(const Config& c, const Scene& s, int fd) {
   mallopt(M_TRIM_THRESHOLD, 2000000000);
   bench::LlvmpipeRenderer gl(c.width, c.height);
   std::string error = gl.error();
-  double ms = 0;
+  double ms = 0, minMs = 0;
   std::vector<uint8_t> pixels(size_t(c.width) * c.height * 4, 0);
   if (gl.ok() && gl.setProgram(s.vertexSource, s.fragmentSource)) {
     bench::GlMesh mesh;
@@ -175,11 +178,13 @@ void runLlvmpipeChild(const Config& c, const Scene& s, int fd) {
       if (f) times.push_back(t);
     }
     ms = median(times);
+    minMs = times.empty() ? 0.0 : *std::min_element(times.begin(), times.end());
     pixels = gl.readRgba8();
   }
   error = gl.error();
   uint32_t length = uint32_t(error.size());
   (void)!write(fd, &ms, sizeof ms);
+  (void)!write(fd, &minMs, sizeof minMs);
   (void)!write(fd, &length, sizeof length);
   (void)!write(fd, error.data(), length);
   for (size_t at = 0; at < pixels.size();) {
@@ -212,7 +217,9 @@ Measurement measureLlvmpipe(const Config& c, const Scene& s) {
   close(fds[1]);
   uint32_t length = 0;
   m.pixels.resize(size_t(c.width) * c.height * 4);
-  if (!readAll(fds[0], &m.ms, sizeof m.ms) || !readAll(fds[0], &length, sizeof length)) m.error = "llvmpipe child failed";
+  if (!readAll(fds[0], &m.ms, sizeof m.ms) || !readAll(fds[0], &m.minMs, sizeof m.minMs) ||
+      !readAll(fds[0], &length, sizeof length))
+    m.error = "llvmpipe child failed";
   if (m.error.empty()) {
     m.error.resize(length);
     if (!readAll(fds[0], m.error.data(), length) || !readAll(fds[0], m.pixels.data(), m.pixels.size()))
@@ -276,8 +283,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (!json)
-    std::printf("%-8s %8s %7s %12s %12s %7s %10s %12s\n", "scene", "tris", "threads", "pipette ms", "llvmpipe ms",
-                "ratio", "mismatch", "allocs/frame");
+    std::printf("%-8s %8s %7s %12s %12s %7s %9s %10s %12s\n", "scene", "tris", "threads", "pipette ms", "llvmpipe ms",
+                "ratio", "min ratio", "mismatch", "allocs/frame");
   for (const Config& c : configs) {
     Scene s = makeScene(c);
     Measurement p = measurePipette(c, s);
@@ -286,15 +293,18 @@ int main(int argc, char** argv) {
     if (!l.error.empty()) std::fprintf(stderr, "llvmpipe: %s\n", l.error.c_str());
     uint64_t mismatch = withLlvmpipe && l.error.empty() ? mismatchedPixels(p.pixels, l.pixels) : 0;
     double ratio = l.ms > 0 ? p.ms / l.ms : 0;
+    double ratioMin = l.minMs > 0 ? p.minMs / l.minMs : 0;
     if (json)
       std::printf("{\"scene\": \"%s\", \"tris\": %zu, \"threads\": %u, \"pipette_ms\": %.2f, \"llvmpipe_ms\": %.2f, "
                   "\"ratio\": %.2f, \"mismatched_pixels\": %llu, \"pipette_peak_rss_mb\": %.1f, "
-                  "\"pipette_allocations_per_frame\": %.1f}\n",
+                  "\"pipette_allocations_per_frame\": %.1f, \"pipette_min_ms\": %.2f, \"llvmpipe_min_ms\": %.2f, "
+                  "\"ratio_min\": %.2f}\n",
                   c.scene.c_str(), s.mesh.triangleCount(), c.threads, p.ms, l.ms, ratio,
-                  (unsigned long long)mismatch, p.peakRssKb / 1024.0, p.allocationsPerFrame);
+                  (unsigned long long)mismatch, p.peakRssKb / 1024.0, p.allocationsPerFrame, p.minMs, l.minMs,
+                  ratioMin);
     else
-      std::printf("%-8s %8zu %7u %12.2f %12.2f %7.2f %10llu %12.1f\n", c.scene.c_str(), s.mesh.triangleCount(),
-                  c.threads, p.ms, l.ms, ratio, (unsigned long long)mismatch, p.allocationsPerFrame);
+      std::printf("%-8s %8zu %7u %12.2f %12.2f %7.2f %9.2f %10llu %12.1f\n", c.scene.c_str(), s.mesh.triangleCount(),
+                  c.threads, p.ms, l.ms, ratio, ratioMin, (unsigned long long)mismatch, p.allocationsPerFrame);
     std::fflush(stdout);
   }
   return 0;
