@@ -60,6 +60,7 @@ struct UniformVariable {
   uint32_t arrayStride = 0;
   uint32_t matrixStride = 0;
   bool rowMajor = false;
+  bool relaxedPrecision = false;  // GLSL ES mediump/lowp (SPIR-V RelaxedPrecision); highp: false
   std::string blockName;     // block type name: "gl_DefaultUniformBlock", "Lights"
   int set = 0;
   int binding = 0;

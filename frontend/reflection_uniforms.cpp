@@ -24,7 +24,10 @@ uint32_t literalOr(const std::vector<uint32_t>* operands, uint32_t fallback) {
 struct MemberLayout {
   uint32_t matrixStride = 0;
   bool rowMajor = false;
+  bool relaxedPrecision = false;
 };
+
+constexpr uint32_t kRelaxedPrecision = 0;  // SPIR-V Decoration RelaxedPrecision
 
 bool isHandle(const SpirvType* t) {
   return t && (t->op == kTypeImage || t->op == kTypeSampler || t->op == kTypeSampledImage);
@@ -81,7 +84,8 @@ class BlockFlattener {
       for (uint32_t m = 0; m < t->members.size(); ++m) {
         uint32_t memberOffset = literalOr(info_.memberDecoration(typeId, m, dec::kOffset), 0);
         MemberLayout ml{literalOr(info_.memberDecoration(typeId, m, dec::kMatrixStride), 0),
-                        info_.memberDecoration(typeId, m, dec::kRowMajor) != nullptr};
+                        info_.memberDecoration(typeId, m, dec::kRowMajor) != nullptr,
+                        info_.memberDecoration(typeId, m, kRelaxedPrecision) != nullptr};
         std::string memberName = info_.memberName(typeId, m);
         flatten(t->members[m], name.empty() ? memberName : name + "." + memberName, offset + memberOffset, ml, used,
                 depth + 1);
@@ -110,6 +114,7 @@ class BlockFlattener {
     bool matrix = t && t->op == kTypeMatrix;
     u.matrixStride = matrix ? layout.matrixStride : 0;
     u.rowMajor = matrix && layout.rowMajor;
+    u.relaxedPrecision = layout.relaxedPrecision;
     uint32_t elementSize = matrix ? layout.matrixStride * static_cast<uint32_t>(u.rowMajor ? leaf.components : leaf.columns)
                                   : scalarBytes * static_cast<uint32_t>(leaf.components);
     u.size = arraySize > 0 ? arraySize * arrayStride : elementSize;
@@ -186,7 +191,8 @@ void addUniformBlocks(const SpirvInfo& info, Reflection& r) {
       bool used = block.used && (usedMembers == info.usedMembers.end() || usedMembers->second.count(m) > 0);
       uint32_t offset = literalOr(info.memberDecoration(structType, m, dec::kOffset), 0);
       MemberLayout layout{literalOr(info.memberDecoration(structType, m, dec::kMatrixStride), 0),
-                          info.memberDecoration(structType, m, dec::kRowMajor) != nullptr};
+                          info.memberDecoration(structType, m, dec::kRowMajor) != nullptr,
+                          info.memberDecoration(structType, m, kRelaxedPrecision) != nullptr};
       flattener.flatten(t->members[m], prefix + info.memberName(structType, m), offset, layout, used, 0);
     }
     for (size_t i = first; i < r.uniforms.size(); ++i)

@@ -9,6 +9,7 @@
 #include "frontend/closest_name.hpp"
 #include "frontend/glsl_tokens.hpp"
 #include "frontend/source_text.hpp"
+#include "frontend/version_directive.hpp"
 
 namespace pipette::frontend {
 
@@ -165,6 +166,35 @@ void checkBlocks(const CompiledShader& vs, const CompiledShader& fs, LinkResult&
   }
 }
 
+// GLSL ES 1.00 4.5.3 / 3.00 4.5.2: a uniform declared in both shaders must have the same
+// precision in both. As Mesa (and so llvmpipe) applies it: in ES 1.00 only when both stages
+// use it, from ES 3.00 on always. Defaults count (a vertex shader's int is highp, a fragment
+// shader's mediump). SPIR-V tells highp from mediump/lowp only, so lowp against mediump
+// passes.
+void checkUniformPrecision(const CompiledShader& vs, const CompiledShader& fs, LinkResult& r) {
+  if (!vs.es || !fs.es) return;
+  const bool es100 = findVersionDirective(SourceText(vs.sourceText)).number == 100 ||
+                     findVersionDirective(SourceText(fs.sourceText)).number == 100;
+  for (const UniformVariable& f : fs.reflection.uniforms)
+    for (const UniformVariable& v : vs.reflection.uniforms) {
+      if (v.name != f.name || v.blockName != f.blockName || v.relaxedPrecision == f.relaxedPrecision) continue;
+      if (es100 && !(v.used && f.used)) continue;
+      auto precision = [](const UniformVariable& u) { return u.relaxedPrecision ? "mediump or lowp" : "highp"; };
+      Diagnostic d{Severity::Error, fs.path, 0, 0,
+                   "uniform '" + f.displayName + "' is " + precision(f) + " in the fragment shader but " +
+                       precision(v) + " in the vertex shader '" + vs.path +
+                       "'; a uniform's precision must be the same in both (GLSL ES 4.5)",
+                   ""};
+      SourceText text(fs.sourceText);  // point at its first mention, the declaration
+      const std::string root = f.name.substr(0, f.name.find_first_of(".["));
+      if (size_t at = findIdentifier(text.text(), root); at != std::string_view::npos) {
+        SourcePosition p = text.positionOf(at);
+        d.line = p.line, d.column = p.column, d.sourceLineText = std::string(text.line(p.line));
+      }
+      r.diagnostics.push_back(d);
+    }
+}
+
 }  // namespace
 
 LinkResult linkStages(const CompiledShader& vs, const CompiledShader& fs) {
@@ -184,6 +214,7 @@ LinkResult linkStages(const CompiledShader& vs, const CompiledShader& fs) {
     r.varyings.push_back(link);
   }
   checkBlocks(vs, fs, r);
+  checkUniformPrecision(vs, fs, r);
   r.ok = !hasErrors(r.diagnostics);
   return r;
 }
