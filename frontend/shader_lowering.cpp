@@ -7,6 +7,7 @@
 #include <set>
 
 #include "frontend/do_while_scope.hpp"
+#include "frontend/float_literals.hpp"
 #include "frontend/glsl_tokens.hpp"
 #include "frontend/legacy_builtins.hpp"
 #include "frontend/legacy_texture_wrappers.hpp"
@@ -142,8 +143,8 @@ LoweringPlan planLowering(const VersionDirective& version, ShaderStage stage, st
   UsageScan scan = scanUsage(tokens);
   DepthModeLookups depthModes = findDepthModeLookups(tokens);
   plan.insertions = sizeUnsizedUniformArrays(tokens);
-  std::vector<SourceInsertion> braces = scopeDoWhileBodies(tokens);
-  plan.insertions.insert(plan.insertions.end(), braces.begin(), braces.end());
+  for (std::vector<SourceInsertion> more : {scopeDoWhileBodies(tokens), roundFloatLiterals(tokens)})
+    plan.insertions.insert(plan.insertions.end(), more.begin(), more.end());
   std::set<const LegacyBuiltin*> used;
   for (const LegacyBuiltin& b : legacyBuiltins())
     if (scan.identifiers.count(b.glName) && legacyRole(b, stage) != LegacyRole::None) addWithNeeds(b, used);
@@ -180,11 +181,14 @@ std::string textForGlslang(const LoweringPlan& plan, std::string_view text) {
     size_t hash = start == std::string_view::npos ? start : text.find('#', start);
     if (hash != std::string_view::npos) insertions.push_back({hash, "//"});
   }
-  // From the end, so that the offsets of the earlier ones still hold.
-  std::stable_sort(insertions.begin(), insertions.end(), [](auto& a, auto& b) { return a.offset > b.offset; });
+  // From the end, so that the offsets of the earlier ones still hold (at one offset, a
+  // replacement first, so that a pure insertion there lands before it).
+  std::stable_sort(insertions.begin(), insertions.end(), [](auto& a, auto& b) {
+    return a.offset != b.offset ? a.offset > b.offset : a.replaced > b.replaced;
+  });
   std::string out(text);
   for (const SourceInsertion& insertion : insertions)
-    if (insertion.offset <= out.size()) out.insert(insertion.offset, insertion.text);
+    if (insertion.offset + insertion.replaced <= out.size()) out.replace(insertion.offset, insertion.replaced, insertion.text);
   return out;
 }
 

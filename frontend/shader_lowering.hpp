@@ -19,7 +19,7 @@ struct LoweringPlan {
   int commentOutLine = 0;                // the #version line glslang must not see (forced versions)
   std::string preamble;                  // read by glslang before the student's first line
   std::vector<std::string> legacyNames;  // legacy gl_ names (and functions) the shader uses
-  std::vector<SourceInsertion> insertions;  // array sizes, do-while braces written into the text
+  std::vector<SourceInsertion> insertions;  // array sizes, do-while braces, float literals
 };
 
 // Desktop below 330 (or no #version, or the compatibility profile) is parsed as 330 core;
