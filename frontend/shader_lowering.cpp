@@ -1,6 +1,8 @@
 // Building the preamble: scan the student's identifiers, close over the legacy table's
 // dependencies, then emit `#define gl_X pipette_X` and a declaration for each name used,
 // unless the student redeclares it (e.g. `flat out vec4 gl_FrontColor;`, `varying vec4 gl_TexCoord[4];`).
+// Then the token rewrites of the text itself (array sizes, do-while braces, float literals),
+// applied by textForGlslang without moving a line.
 #include "frontend/shader_lowering.hpp"
 
 #include <algorithm>
