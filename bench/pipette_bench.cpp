@@ -5,6 +5,7 @@
 // process. Frame times are the median and the minimum of --frames frames after a warm-up one.
 // Usage: pipette-bench [--scene flat|gouraud|phong] [--tris N] [--threads N]
 // [--size WxH] [--frames N] [--json] [--no-llvmpipe]; no selection runs every configuration.
+#include <sched.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -242,6 +243,22 @@ uint64_t mismatchedPixels(const std::vector<uint8_t>& a, const std::vector<uint8
   return n;
 }
 
+// Runs of `threads` threads are pinned to the same `threads` CPUs for Pipette and for the
+// llvmpipe child (which inherits the mask): on a shared virtual machine the CPUs need not be
+// equally fast (on the project's, one runs a frame ~1.5x slower than the other), and a ratio
+// is only fair when both renderers ran on the same ones. The highest-numbered CPUs are used.
+void pinToCpus(const cpu_set_t& allowed, unsigned threads) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  unsigned taken = 0;
+  for (int cpu = CPU_SETSIZE - 1; cpu >= 0 && taken < threads; --cpu)
+    if (CPU_ISSET(cpu, &allowed)) {
+      CPU_SET(cpu, &set);
+      ++taken;
+    }
+  if (taken) sched_setaffinity(0, sizeof set, &set);
+}
+
 bool parseArgs(int argc, char** argv, std::vector<Config>& out, bool& json, bool& withLlvmpipe) {
   std::vector<std::string> scenes = {"flat", "gouraud", "phong"};
   std::vector<uint32_t> tris = {2000, 50000, 500000}, threads = {1, 2};
@@ -285,7 +302,11 @@ int main(int argc, char** argv) {
   if (!json)
     std::printf("%-8s %8s %7s %12s %12s %7s %9s %10s %12s\n", "scene", "tris", "threads", "pipette ms", "llvmpipe ms",
                 "ratio", "min ratio", "mismatch", "allocs/frame");
+  cpu_set_t allowed;
+  CPU_ZERO(&allowed);
+  sched_getaffinity(0, sizeof allowed, &allowed);
   for (const Config& c : configs) {
+    pinToCpus(allowed, c.threads);
     Scene s = makeScene(c);
     Measurement p = measurePipette(c, s);
     Measurement l = withLlvmpipe ? measureLlvmpipe(c, s) : Measurement{};

@@ -29,15 +29,17 @@ namespace pipette::pipeline {
 // Set-up of one contiguous part of a draw's primitives. Vertices that clipping creates go to
 // `extraRecords` first, numbered from the draw's vertex count on, and join the shared records
 // (renumbered) once every part is done, so parts can be set up on separate threads.
-struct SetupChunk {
+struct alignas(64) SetupChunk {
   std::vector<SetupTriangle> triangles;
   std::vector<float> extraRecords;
   ClippedPolygon polygon;
   std::optional<Clipper> clipper;
 };
 
-// One worker's share of the fragment work: its own batch, quads and counters.
-struct TileWorker {
+// One worker's share of the fragment work: its own batch, quads and counters. Aligned to
+// cache lines, so that one worker updating its counters never invalidates the line another
+// worker reads its stage pointer from (false sharing cost more than a second thread gained).
+struct alignas(64) TileWorker {
   std::unique_ptr<FragmentStage> stage;
   std::vector<Quad> quads;
   DrawStats stats;
