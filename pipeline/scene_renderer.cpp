@@ -136,8 +136,11 @@ namespace {
 std::unique_ptr<ShaderProgram> buildObjectProgram(const SceneObject& o, const SceneRenderOptions& options,
                                                   fe::ShaderSource& vertexSource, WrappedFragmentShader& fragment,
                                                   std::vector<fe::Diagnostic>& diagnostics) {
+  // Both files are read before giving up, so a student sees every missing file at once.
+  std::optional<fe::ShaderSource> vs;
+  if (!o.vertex.empty()) vs = readShader(o.vertex, fe::ShaderStage::Vertex, o, diagnostics);
   std::optional<fe::ShaderSource> fs = readShader(o.fragment, fe::ShaderStage::Fragment, o, diagnostics);
-  if (!fs) return nullptr;
+  if (!fs || (!o.vertex.empty() && !vs)) return nullptr;
   fe::CompileOptions compileOptions;
   compileOptions.optimize = options.optimize;
   fragment = isFullscreen(o) ? wrapFragmentShader(*fs) : WrappedFragmentShader{*fs, false, 0, 0, fs->text};
@@ -149,10 +152,8 @@ std::unique_ptr<ShaderProgram> buildObjectProgram(const SceneObject& o, const Sc
       return nullptr;
     }
     vertexSource = {"<pipette full-screen vertex shader>", fullscreenVertexShader(probe.reflection), fe::ShaderStage::Vertex};
-  } else if (auto vs = readShader(o.vertex, fe::ShaderStage::Vertex, o, diagnostics)) {
-    vertexSource = *vs;
   } else {
-    return nullptr;
+    vertexSource = *vs;
   }
   ProgramResult built = buildProgram(vertexSource, fragment.source, compileOptions);
   mapDiagnosticsToStudent(fragment, built.diagnostics);

@@ -193,6 +193,18 @@ TEST(RenderCommand, BookOfShadersFragmentOnly) {
   EXPECT_NEAR(topRight.b, 127.5f, 1.0f);  // the mouse defaults to the centre
 }
 
+// Both missing files are named in one go, vertex first, and nothing is written.
+TEST(RenderCommand, MissingVertexAndFragmentFilesAreBothReported) {
+  CliRun r = runPipette("render no_such_dir/a.vert no_such_dir/b.frag -o " + tempPath("missing.png"));
+  EXPECT_EQ(r.status, 1);
+  const size_t vertex = r.out.find("no_such_dir/a.vert: error: cannot read the vertex shader");
+  const size_t fragment = r.out.find("no_such_dir/b.frag: error: cannot read the fragment shader");
+  EXPECT_NE(vertex, std::string::npos) << r.out;
+  EXPECT_NE(fragment, std::string::npos) << r.out;
+  EXPECT_LT(vertex, fragment) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(tempPath("missing.png")));
+}
+
 TEST(RenderCommand, UnknownSetListsTheUniforms) {
   CliRun r = runPipette("render shaders/examples/phong.vert shaders/examples/phong.frag --set uShinyness=8 -o " +
                         tempPath("never.png"));
