@@ -36,6 +36,7 @@ class ModuleDecoder {
   void addInterfaceVariable(uint32_t varId, uint32_t offset, bool output);
   void addBufferVariable(uint32_t varId, uint32_t offset, uint32_t storageClass);
   void addImageVariable(uint32_t varId, uint32_t offset);
+  void addImageSlots(ImageVariable v, uint32_t typeId, uint32_t offset);
   void addMemberSamplers(const RawInstruction& var, uint32_t typeId, uint32_t word, std::string& path);
   void addMemberSampler(const RawInstruction& var, uint32_t typeId, uint32_t word, const std::string& path);
   void layoutCopies(uint32_t typeId, uint32_t byteOffset, uint32_t word, uint32_t matrixStride,

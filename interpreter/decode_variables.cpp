@@ -215,23 +215,28 @@ void ModuleDecoder::addBufferVariable(uint32_t varId, uint32_t offset, uint32_t 
   m.buffers.push_back(std::move(b));
 }
 
-void ModuleDecoder::addImageVariable(uint32_t varId, uint32_t offset) {
+// Gives image (or image array) v of type typeId its slots in the image table. The words at
+// `offset` hold the slot numbers: loading a sampler yields its slot as the handle.
+void ModuleDecoder::addImageSlots(ImageVariable v, uint32_t typeId, uint32_t offset) {
   Module& m = d_.module();
-  uint32_t typeId = m.types[m.typeOfId[varId]].element;
   const Type& t = m.types[typeId];
-  ImageVariable v;
-  v.name = m.names[varId];
-  v.set = d_.decoration(varId, spv::DecorationDescriptorSet).value_or(0);
-  v.binding = d_.decoration(varId, spv::DecorationBinding).value_or(0);
   v.count = t.kind == TypeKind::Array ? t.count : 1;
   v.typeId = t.kind == TypeKind::Array ? t.element : typeId;
   v.firstSlot = m.imageSlots;
   m.imageSlots += v.count;
-  // The variable's words hold slot numbers: loading a sampler yields its slot as the handle.
   std::vector<uint32_t> slots(v.count);
   for (uint32_t i = 0; i < v.count; ++i) slots[i] = v.firstSlot + i;
-  m.initialValues.push_back({offset, slots});
-  m.images.push_back(v);
+  m.initialValues.push_back({offset, std::move(slots)});
+  m.images.push_back(std::move(v));
+}
+
+void ModuleDecoder::addImageVariable(uint32_t varId, uint32_t offset) {
+  Module& m = d_.module();
+  ImageVariable v;
+  v.name = m.names[varId];
+  v.set = d_.decoration(varId, spv::DecorationDescriptorSet).value_or(0);
+  v.binding = d_.decoration(varId, spv::DecorationBinding).value_or(0);
+  addImageSlots(std::move(v), m.types[m.typeOfId[varId]].element, offset);
 }
 
 // The samplers inside a struct (in glslang's UniformConstant default uniform block), found
@@ -270,8 +275,6 @@ void ModuleDecoder::addMemberSamplers(const RawInstruction& var, uint32_t typeId
 // the same way for the pipeline, which binds textures by the (set, binding) reflection gives.
 void ModuleDecoder::addMemberSampler(const RawInstruction& var, uint32_t typeId, uint32_t word,
                                      const std::string& path) {
-  Module& m = d_.module();
-  const Type& t = m.types[typeId];
   if (nextMemberSamplerBinding_ == ~0u) {
     nextMemberSamplerBinding_ = 0;
     for (const auto& [id, list] : d_.decorations)
@@ -282,16 +285,8 @@ void ModuleDecoder::addMemberSampler(const RawInstruction& var, uint32_t typeId,
   v.name = path;
   v.set = d_.decoration(var.operand(2), spv::DecorationDescriptorSet).value_or(0);
   v.binding = nextMemberSamplerBinding_++;
-  v.count = t.kind == TypeKind::Array ? t.count : 1;
-  v.typeId = t.kind == TypeKind::Array ? t.element : typeId;
-  v.firstSlot = m.imageSlots;
-  m.imageSlots += v.count;
-  // As for a sampler variable, the words hold slot numbers, so a load yields the handle.
-  std::vector<uint32_t> slots(v.count);
-  for (uint32_t i = 0; i < v.count; ++i) slots[i] = v.firstSlot + i;
   uint32_t variableOffset = *d_.staticPointer(var.operand(2));
-  m.initialValues.push_back({variableOffset + word * static_cast<uint32_t>(kLanes), slots});
-  m.images.push_back(std::move(v));
+  addImageSlots(std::move(v), typeId, variableOffset + word * static_cast<uint32_t>(kLanes));
 }
 
 void ModuleDecoder::finishInterface() {

@@ -43,8 +43,13 @@ inline void quadDifferences(const float* v, float* out) {
 template <Axis kAxis, bool kFine>
 void opDerivative(ExecState& s, const Instruction& in) {
   const float* a = s.creg<float>(in.a);
-  float d[4 * kLanes];  // derivatives apply to scalars and vectors: n <= 4
-  const uint32_t n = in.n < 4 ? in.n : 4;
+  const uint32_t n = in.n < 4 ? in.n : 4;  // derivatives apply to scalars and vectors: n <= 4
+  if (!s.divergent) {  // straight into the result (an SSA value, never the operand)
+    float* out = s.reg<float>(in.result);
+    for (uint32_t c = 0; c < n; ++c) quadDifferences<kAxis, kFine>(a + c * kLanes, out + c * kLanes);
+    return;
+  }
+  float d[4 * kLanes];
   for (uint32_t c = 0; c < n; ++c) quadDifferences<kAxis, kFine>(a + c * kLanes, d + c * kLanes);
   writeLanes<float>(s, in.result, n, [&d](uint32_t c, uint32_t l) { return d[c * kLanes + l]; });
 }

@@ -43,7 +43,7 @@ const frontend::VaryingLink* blockMemberAt(const frontend::LinkResult& link, int
 
 FragmentStage::FragmentStage(std::shared_ptr<const interp::Module> module, const VertexOutputLayout& vertexLayout,
                              const frontend::LinkResult& link, const RasterState& raster)
-    : module_(module), batch_(module), twoSided_(raster.twoSidedColor) {
+    : module_(module), batch_(module) {
   for (const interp::InterfaceVariable& v : module_->inputs) {
     if (v.builtIn == spv::BuiltInFragCoord) fragCoord_ = &v;
     else if (v.builtIn == spv::BuiltInFrontFacing) frontFacing_ = &v;
@@ -58,7 +58,7 @@ FragmentStage::FragmentStage(std::shared_ptr<const interp::Module> module, const
       colorSlots_[s.location] = {&v, s.firstWord, s.words};
     }
   }
-  bindVaryings(vertexLayout, link, raster);
+  rebind(vertexLayout, link, raster);
 }
 
 void FragmentStage::rebind(const VertexOutputLayout& vertexLayout, const frontend::LinkResult& link,

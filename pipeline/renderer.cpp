@@ -45,6 +45,10 @@ struct alignas(64) TileWorker {
   DrawStats stats;
   uint32_t failedTile = ~0u;
   std::string error;
+  // Fixed for the draw: the colour targets written, and for each one that takes plain stores
+  // (RGBA8, no blending, every channel written) the shader output to convert straight from.
+  uint32_t targets = 0;
+  std::array<const float*, kMaxColorTargets> plainOutputs{};
 };
 
 // Everything a draw needs beyond its inputs, kept from draw to draw so that a steady stream
@@ -103,12 +107,8 @@ void fetchAttributes(const DrawCall& call, const interp::Module& vs, std::vector
     a.location = location;
     a.components = s.components;
     a.divisor = s.divisor;
-    if (s.integer) {
-      a.words.assign(s.ints.begin(), s.ints.end());
-    } else {
-      a.words.resize(s.floats.size());
-      std::memcpy(a.words.data(), s.floats.data(), s.floats.size() * sizeof(float));  // float bits
-    }
+    if (s.integer) a.words.assign(s.ints.begin(), s.ints.end());
+    else a.setFloats(s.floats);
   }
   out.resize(n);
 }
@@ -118,13 +118,14 @@ struct SetupContext {
   const VertexOutputLayout& layout;
   ScissorRect scissor;
   const std::vector<float>& records;  // the vertex stage's records (clipped vertices not yet among them)
+  uint32_t shaded;                    // how many records that is
 };
 
 // Vertex v's record: the vertex stage's, or one of this chunk's clipped vertices.
 const float* recordOf(const SetupContext& c, const SetupChunk& chunk, uint32_t v) {
   const uint32_t stride = c.layout.clip.stride();
-  const size_t shaded = c.records.size() / stride;
-  return v < shaded ? c.records.data() + size_t(v) * stride : chunk.extraRecords.data() + (v - shaded) * stride;
+  return v < c.shaded ? c.records.data() + size_t(v) * stride
+                      : chunk.extraRecords.data() + size_t(v - c.shaded) * stride;
 }
 
 void setupTriangleFrom(const SetupContext& c, SetupChunk& chunk, std::array<uint32_t, 3> v, uint32_t provoking) {
@@ -145,7 +146,7 @@ void setupPrimitives(const SetupContext& c, std::span<const AssembledPrimitive> 
   Clipper& clipper = *chunk.clipper;
   auto record = [&](uint32_t v) { return recordOf(c, chunk, v); };
   auto appendPolygon = [&]() {
-    uint32_t base = static_cast<uint32_t>((c.records.size() + chunk.extraRecords.size()) / stride);
+    uint32_t base = c.shaded + static_cast<uint32_t>(chunk.extraRecords.size() / stride);
     chunk.extraRecords.insert(chunk.extraRecords.end(), chunk.polygon.data.begin(),
                               chunk.polygon.data.begin() + size_t(chunk.polygon.count) * stride);
     return base;
@@ -196,7 +197,7 @@ uint64_t setupAndBin(const SetupContext& c, Renderer::Scratch& s, unsigned threa
     setupPrimitives(c, std::span(s.primitives).subspan(begin, end - begin), s.chunks[k]);
   });
   // Chunk k's clipped vertex shaded + i becomes record bases[k] + i.
-  const uint32_t shaded = uint32_t(s.records.size() / stride);
+  const uint32_t shaded = c.shaded;
   std::vector<uint32_t>& bases = s.chunkBases;
   bases.resize(chunks);
   for (unsigned k = 0; k < chunks; ++k) {
@@ -297,15 +298,8 @@ bool shadeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger, c
     w.error = describeFailure(stage.module(), r, "fragment");
     return false;
   }
-  const uint32_t targets = std::min<uint32_t>(stage.colorLocations(), c.framebuffer.colorTargetCount());
-  // Plain stores (RGBA8, no blending, every channel written) convert straight from the batch.
-  std::array<const float*, kMaxColorTargets> plain{};
-  for (uint32_t t = 0; t < targets; ++t) {
-    const ColorTargetState& ts = c.call.state.targets[t];
-    if (stage.hasColorOutput(t) && !ts.blend.enable && ts.writeMask == kColorWriteAll &&
-        c.framebuffer.colorTarget(t).isUnorm())
-      plain[t] = stage.colorFloats(t);
-  }
+  const uint32_t targets = w.targets;
+  const std::array<const float*, kMaxColorTargets>& plain = w.plainOutputs;
   const interp::LaneMask discarded = stage.discardedLanes();
   for (uint32_t s = 0; s < slots; ++s) {
     const Quad& q = quads[quadOf[s]];
@@ -386,6 +380,15 @@ void shadeFragments(const FragmentInputs& in, DrawResult& result) {
     w.stats = {};
     w.failedTile = ~0u;
     w.error.clear();
+    const FragmentStage& stage = *w.stage;
+    w.targets = std::min<uint32_t>(stage.colorLocations(), in.framebuffer.colorTargetCount());
+    w.plainOutputs.fill(nullptr);
+    for (uint32_t t = 0; t < w.targets; ++t) {
+      const ColorTargetState& ts = call.state.targets[t];
+      if (stage.hasColorOutput(t) && !ts.blend.enable && ts.writeMask == kColorWriteAll &&
+          in.framebuffer.colorTarget(t).isUnorm())
+        w.plainOutputs[t] = stage.colorFloats(t);
+    }
   }
   std::vector<TileWorker>& tileWorkers = s.tileWorkers;
   std::atomic<uint32_t> nextTile{0};
@@ -468,7 +471,7 @@ DrawResult Renderer::draw(const DrawCall& call, Framebuffer& framebuffer) {
   }
   result.stats.primitivesAssembled = s.primitives.size();
   SetupContext setup{call, layout, makeScissor(framebuffer.width(), framebuffer.height(), call.state.viewport),
-                     s.records};
+                     s.records, uint32_t(s.records.size() / layout.clip.stride())};
   if (!s.rasterizer || s.rasterizer->width() != framebuffer.width() || s.rasterizer->height() != framebuffer.height())
     s.rasterizer.emplace(framebuffer.width(), framebuffer.height());
   NoPerspectiveClipping noPerspective(layout, program.vertexShader.reflection);

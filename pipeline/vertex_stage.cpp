@@ -24,9 +24,13 @@ VertexAttribute VertexAttribute::fromFloats(int32_t location, uint32_t component
   VertexAttribute a;
   a.location = location;
   a.components = components;
-  a.words.resize(values.size());
-  std::transform(values.begin(), values.end(), a.words.begin(), floatBits);
+  a.setFloats(values);
   return a;
+}
+
+void VertexAttribute::setFloats(std::span<const float> values) {
+  words.resize(values.size());
+  std::transform(values.begin(), values.end(), words.begin(), floatBits);
 }
 
 const VaryingSlot* VertexOutputLayout::findLocation(int32_t location) const {

@@ -4,6 +4,7 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,8 @@ struct VertexAttribute {
   uint32_t divisor = 0;         // glVertexAttribDivisor: 0 per vertex, n: advances every n instances
   std::vector<uint32_t> words;  // vertexCount * components
   static VertexAttribute fromFloats(int32_t location, uint32_t components, const std::vector<float>& values);
+  // `words` become the float bits of `values`, reusing their capacity.
+  void setFloats(std::span<const float> values);
 };
 
 // Where a vertex output landed in the record: `words` words from `offset`.

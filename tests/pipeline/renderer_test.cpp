@@ -12,16 +12,10 @@
 #include "pipeline/image_io.hpp"
 #include "pipeline/mesh.hpp"
 #include "pipeline/renderer.hpp"
+#include "tests/pipeline/test_program.hpp"
 
 namespace pipette::pipeline {
 namespace {
-
-ShaderProgram makeProgram(const std::string& vs, const std::string& fs) {
-  ProgramResult r = buildProgram({"test.vert", vs, frontend::ShaderStage::Vertex},
-                                 {"test.frag", fs, frontend::ShaderStage::Fragment});
-  EXPECT_TRUE(r.ok()) << frontend::formatDiagnostics(r.diagnostics);
-  return r.ok() ? std::move(*r.program) : ShaderProgram{};
-}
 
 UniformBinding uniforms(const frontend::UniformData& d) {
   return {uint32_t(d.set()), uint32_t(d.binding()), d.bytes()};

@@ -11,16 +11,10 @@
 #include "pipeline/renderer.hpp"
 #include "pipeline/texture.hpp"
 #include "pipeline/texture_binder.hpp"
+#include "tests/pipeline/test_program.hpp"
 
 namespace pipette::pipeline {
 namespace {
-
-ShaderProgram makeProgram(const std::string& vs, const std::string& fs) {
-  ProgramResult r = buildProgram({"test.vert", vs, frontend::ShaderStage::Vertex},
-                                 {"test.frag", fs, frontend::ShaderStage::Fragment});
-  EXPECT_TRUE(r.ok()) << frontend::formatDiagnostics(r.diagnostics);
-  return r.ok() ? std::move(*r.program) : ShaderProgram{};
-}
 
 const char* kQuadVs = R"(#version 330 core
 layout(location = 0) in vec2 aPosition;
