@@ -10,6 +10,7 @@ packages=(
   libpng-dev libjpeg-dev
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
   piglit libegl-dev libgl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri
+  valgrind  # bench/callgrind_interpreter.sh counts instructions with callgrind
 )
 
 missing=()
