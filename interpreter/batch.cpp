@@ -5,10 +5,8 @@
 #include <algorithm>
 
 #include <cstring>
-#if defined(__SSE__)
-#include <xmmintrin.h>
-#endif
 
+#include "interpreter/denormals.hpp"
 #include "interpreter/exec_state.hpp"
 #include "interpreter/executor.hpp"
 
@@ -25,20 +23,6 @@ void broadcast(std::vector<uint32_t>& regs, const Module::Init& init) {
     for (size_t l = 0; l < kLanes; ++l) d[c * kLanes + l] = value;  // size_t: contiguous, vectorized
   }
 }
-
-// GPUs (and llvmpipe) flush denormal floats to zero, in results (FTZ) and operands (DAZ);
-// GLSL allows it and shaders that test for underflow expect it. Set for the run, restored
-// after, so host code around the interpreter keeps IEEE behaviour.
-class FlushDenormals {
- public:
-#if defined(__SSE__)
-  FlushDenormals() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | 0x8040u); }
-  ~FlushDenormals() { _mm_setcsr(saved_); }
-
- private:
-  unsigned saved_;
-#endif
-};
 
 }  // namespace
 

@@ -7,7 +7,7 @@
 namespace pipette::interp {
 
 // size_t, so that lane indexing (c * kLanes + l) cannot wrap and loops vectorize as contiguous.
-constexpr size_t kLanes = 16;
+constexpr size_t kLanes = 32;
 constexpr uint32_t kQuadsPerBatch = static_cast<uint32_t>(kLanes / 4);
 
 // One bit per lane; bit i is lane i.

@@ -88,10 +88,17 @@ bool aliasResult(Decoder& d, uint32_t typeId, uint32_t id, uint32_t source, uint
 bool lowerComposite(Decoder& d, const RawInstruction& ri) {
   switch (ri.op) {
     case spv::OpCompositeConstruct: {
+      // (register, words) pieces; a piece that continues the previous one in the register
+      // file joins it, so vec4(v.xyz, 1.0) is one three-word copy and one one-word copy.
       std::vector<uint32_t> parts;
       for (uint32_t i = 3; i < ri.wordCount; ++i) {
-        parts.push_back(d.reg(ri.w[i]));
-        parts.push_back(d.wordsOf(ri.w[i]));
+        const uint32_t reg = d.reg(ri.w[i]), words = d.wordsOf(ri.w[i]);
+        if (!parts.empty() && parts[parts.size() - 2] + parts.back() * kLanes == reg) {
+          parts.back() += words;
+          continue;
+        }
+        parts.push_back(reg);
+        parts.push_back(words);
       }
       Instruction& in = d.emit(ri, opConcatenate, d.defineResult(ri.operand(1), ri.operand(2)));
       in.n = d.type(ri.operand(1)).words;

@@ -139,48 +139,83 @@ void FragmentStage::computeCoefficients(const SetupTriangle& t, const float* rec
   }
 }
 
-void FragmentStage::loadQuad(uint32_t slot, const SetupTriangle& t, const Quad& q, const QuadBarycentrics& b,
-                             const float* records, uint32_t stride) {
-  const uint32_t laneBase = slot * kQuadLanes;
-  if (&t != coefficientsOf_) computeCoefficients(t, records, stride);
+void FragmentStage::load(const QuadBatch& b, const float* records, uint32_t stride) {
+  // Quads come triangle by triangle. When every slot holds the same triangle (most batches
+  // of large triangles) the whole batch is loaded at once; otherwise quad by quad.
+  const SetupTriangle& first = *b.quad[0]->triangle;
+  bool one = true;
+  for (uint32_t s = 1; s < b.slots; ++s) one &= b.quad[s]->triangle == &first;
+  if (one) {
+    if (&first != coefficientsOf_) computeCoefficients(first, records, stride);
+    return loadLanes<interp::kLanes>(b, 0, first);
+  }
+  for (uint32_t s = 0; s < b.slots; ++s) {
+    const SetupTriangle& t = *b.quad[s]->triangle;
+    if (&t != coefficientsOf_) computeCoefficients(t, records, stride);
+    loadLanes<kQuadLanes>(b, s * kQuadLanes, t);
+  }
+}
+
+// Lanes base .. base+N-1 of triangle t, a quad vector at a time: N = 4 is one quad, N = kLanes
+// the whole batch, whose quads past the last slot are computed but never run. What depends
+// only on the triangle (plane coefficients, varying coefficients) is read once for all of them.
+template <size_t N>
+void FragmentStage::loadLanes(const QuadBatch& b, uint32_t base, const SetupTriangle& t) {
+  constexpr size_t kQuads = N / kQuadLanes;
+  std::array<QuadBarycentrics, kQuads> bary;
+  std::array<QuadCentres, kQuads> centre;
+  for (size_t q = 0; q < kQuads; ++q) {
+    const uint32_t lane = base + uint32_t(q * kQuadLanes);
+    centre[q] = {loadF32x4(b.x.data() + lane), loadF32x4(b.y.data() + lane)};
+    evaluateBarycentrics(t, quadOffsets(t, centre[q]), bary[q]);
+  }
   const float* k = coefficients_.data();
   for (size_t i = 0; i < varyings_.size(); ++i) {
     const Varying& v = varyings_[i];
-    float* dst = batch_.floats(v.memoryOffset) + laneBase;  // component c at dst[c * kLanes]
+    float* dst = batch_.floats(v.memoryOffset) + base;  // component c, quad q at dst[c * kLanes + 4q]
     if (constant_[i]) {
-      for (uint32_t c = 0; c < v.words; ++c, k += 3) storeF32x4(dst + c * kLanes, splat(k[0]));
+      for (uint32_t c = 0; c < v.words; ++c, k += 3)
+        for (size_t q = 0; q < kQuads; ++q) storeF32x4(dst + c * kLanes + q * kQuadLanes, splat(k[0]));
       continue;
     }
-    const auto& w = v.mode == InterpolationMode::Smooth ? b.perspective : b.linear;
-    for (uint32_t c = 0; c < v.words; ++c, k += 3)
-      storeF32x4(dst + c * kLanes, splat(k[0]) + w[1] * splat(k[1]) + w[2] * splat(k[2]));
+    const bool smooth = v.mode == InterpolationMode::Smooth;
+    for (uint32_t c = 0; c < v.words; ++c, k += 3) {
+      const f32x4 k0 = splat(k[0]), k1 = splat(k[1]), k2 = splat(k[2]);
+      for (size_t q = 0; q < kQuads; ++q) {
+        const auto& w = smooth ? bary[q].perspective : bary[q].linear;
+        storeF32x4(dst + c * kLanes + q * kQuadLanes, k0 + w[1] * k1 + w[2] * k2);
+      }
+    }
   }
   if (fragCoord_) {  // GL window coordinates: pixel centres, y up from the bottom row
-    float* dst = batch_.floats(fragCoord_->memoryOffset) + laneBase;
-    storeF32x4(dst + 0 * kLanes, splat(float(q.x)) + kQuadLaneOffsetX + splat(0.5f));
-    storeF32x4(dst + 1 * kLanes, splat(float(q.y)) + kQuadLaneOffsetY + splat(0.5f));
-    storeF32x4(dst + 2 * kLanes, b.z);
-    storeF32x4(dst + 3 * kLanes, b.oneOverW);
+    float* dst = batch_.floats(fragCoord_->memoryOffset) + base;
+    for (size_t q = 0; q < kQuads; ++q) {
+      const uint32_t lane = uint32_t(q * kQuadLanes);
+      storeF32x4(dst + 0 * kLanes + lane, centre[q].x);
+      storeF32x4(dst + 1 * kLanes + lane, centre[q].y);
+      storeF32x4(dst + 2 * kLanes + lane, loadF32x4(b.z.data() + base + lane));
+      storeF32x4(dst + 3 * kLanes + lane, bary[q].oneOverW);
+    }
   }
   if (frontFacing_) {
-    uint32_t* dst = batch_.words(frontFacing_->memoryOffset);
-    for (uint32_t l = 0; l < kQuadLanes; ++l) dst[laneBase + l] = t.frontFacing ? 1u : 0u;
+    uint32_t* dst = batch_.words(frontFacing_->memoryOffset) + base;
+    for (size_t l = 0; l < N; ++l) dst[l] = t.frontFacing ? 1u : 0u;
   }
   if (pointCoord_) {
-    float* dst = batch_.floats(pointCoord_->memoryOffset);
-    for (uint32_t l = 0; l < kQuadLanes; ++l) {
-      std::array<float, 2> pc = pointCoord(t, float(quadLaneX(q.x, l)) + 0.5f, float(quadLaneY(q.y, l)) + 0.5f);
-      dst[laneBase + l] = pc[0];
-      dst[kLanes + laneBase + l] = pc[1];
+    float* dst = batch_.floats(pointCoord_->memoryOffset) + base;
+    for (size_t l = 0; l < N; ++l) {
+      std::array<float, 2> pc = pointCoord(t, b.x[base + l], b.y[base + l]);
+      dst[l] = pc[0];
+      dst[kLanes + l] = pc[1];
     }
   }
 }
 
-interp::RunResult FragmentStage::run(uint32_t slots, const std::array<uint8_t, interp::kQuadsPerBatch>& coverage) {
+interp::RunResult FragmentStage::run(const QuadBatch& b) {
   interp::LaneMask lanes = 0, helpers = 0;
-  for (uint32_t s = 0; s < slots; ++s) {
+  for (uint32_t s = 0; s < b.slots; ++s) {
     lanes |= 0xFu << (s * kQuadLanes);
-    helpers |= (~uint32_t(coverage[s]) & 0xFu) << (s * kQuadLanes);
+    helpers |= (~uint32_t(b.coverage[s]) & 0xFu) << (s * kQuadLanes);
   }
   batch_.setHelperLanes(helpers);
   return batch_.run(lanes);

@@ -1,7 +1,7 @@
-// The fragment stage: loads up to four 2x2 quads into one interpreter batch (varyings
-// interpolated at every lane, covered or not, so helper lanes give correct derivatives;
-// gl_FragCoord, gl_FrontFacing, gl_PointCoord), runs the fragment shader, and hands back
-// colours, depth and discards per lane.
+// The fragment stage: loads up to kQuadsPerBatch 2x2 quads into one interpreter batch
+// (varyings interpolated at every lane, covered or not, so helper lanes give correct
+// derivatives; gl_FragCoord, gl_FrontFacing, gl_PointCoord), runs the fragment shader, and
+// hands back colours, depth and discards per lane.
 #pragma once
 #include <array>
 #include <memory>
@@ -18,6 +18,27 @@
 
 namespace pipette::pipeline {
 
+// The quads of one interpreter batch, as the renderer collects them: slot s holds a quad's
+// lanes 4s .. 4s+3. Per slot the quad (position and triangle) and the lanes to shade; per lane
+// the pixel centre in window coordinates and the window z, which the early depth test
+// needed first.
+struct QuadBatch {
+  uint32_t slots = 0;
+  std::array<const Quad*, interp::kQuadsPerBatch> quad{};
+  std::array<uint8_t, interp::kQuadsPerBatch> coverage{};
+  alignas(64) std::array<float, interp::kLanes> x{}, y{}, z{};
+
+  void add(const Quad& q, uint32_t mask, const QuadCentres& centres, f32x4 depth) {
+    quad[slots] = &q;
+    coverage[slots] = uint8_t(mask);
+    storeF32x4(x.data() + slots * kQuadLanes, centres.x);
+    storeF32x4(y.data() + slots * kQuadLanes, centres.y);
+    storeF32x4(z.data() + slots * kQuadLanes, depth);
+    ++slots;
+  }
+  f32x4 depth(uint32_t slot) const { return loadF32x4(z.data() + slot * kQuadLanes); }
+};
+
 class FragmentStage {
  public:
   FragmentStage(std::shared_ptr<const interp::Module> module, const VertexOutputLayout& vertexLayout,
@@ -29,13 +50,11 @@ class FragmentStage {
   void rebind(const VertexOutputLayout& vertexLayout, const frontend::LinkResult& link, const RasterState& raster);
   const interp::Module& module() const { return *module_; }
 
-  // Loads quad `q` of primitive `t`, with its barycentrics `b` (evaluateQuad), into quad slot
-  // `slot` (0 .. kQuadsPerBatch-1). `records` are the vertex records (stride floats each)
-  // the primitive's vertices index.
-  void loadQuad(uint32_t slot, const SetupTriangle& t, const Quad& q, const QuadBarycentrics& b,
-                const float* records, uint32_t stride);
-  // Runs the shader for the loaded slots; `coverage[slot]` is each quad's 4-bit mask.
-  interp::RunResult run(uint32_t slots, const std::array<uint8_t, interp::kQuadsPerBatch>& coverage);
+  // Loads every slot of `b` into the batch: varyings and built-ins at each lane. `records`
+  // are the vertex records (stride floats each) the triangles' vertices index.
+  void load(const QuadBatch& b, const float* records, uint32_t stride);
+  // Runs the shader for the loaded slots; `b.coverage[slot]` is each quad's 4-bit mask.
+  interp::RunResult run(const QuadBatch& b);
 
   bool discarded(uint32_t lane) const { return interp::laneIn(batch_.discardedLanes(), lane); }
   interp::LaneMask discardedLanes() const { return batch_.discardedLanes(); }
@@ -74,6 +93,10 @@ class FragmentStage {
   // interpolate, {value, 0, 0} for flat and unfed ones. Quads of one triangle come in runs,
   // so this is done once per run rather than once per quad.
   void computeCoefficients(const SetupTriangle& t, const float* records, uint32_t stride);
+  // Loads lanes base .. base+N-1 of `b` from triangle `t`: one quad (N = 4) or every lane
+  // of the batch (N = kLanes) when all its quads are of `t`.
+  template <size_t N>
+  void loadLanes(const QuadBatch& b, uint32_t base, const SetupTriangle& t);
 
   std::shared_ptr<const interp::Module> module_;
   interp::Batch batch_;

@@ -31,14 +31,22 @@ inline f32x4 evaluatePlane(const PlaneEquation& p, f32x4 dx, f32x4 dy) {
   return splat(p.value) + splat(p.dx) * dx + splat(p.dy) * dy;
 }
 
-// The offsets of the quad's pixel centres (x + 1/2, y + 1/2) from the triangle's reference
-// vertex; small offsets keep the float planes precise.
+// The window coordinates of the quad's pixel centres (x + 1/2, y + 1/2), and their offsets
+// from the triangle's reference vertex; small offsets keep the float planes precise.
+struct QuadCentres {
+  f32x4 x, y;
+};
+inline QuadCentres quadCentres(int32_t quadX, int32_t quadY) {
+  return {(splat(float(quadX)) + kQuadLaneOffsetX) + splat(0.5f), (splat(float(quadY)) + kQuadLaneOffsetY) + splat(0.5f)};
+}
 struct QuadOffsets {
   f32x4 dx, dy;
 };
+inline QuadOffsets quadOffsets(const SetupTriangle& t, const QuadCentres& c) {
+  return {c.x - splat(t.refX), c.y - splat(t.refY)};
+}
 inline QuadOffsets quadOffsets(const SetupTriangle& t, int32_t quadX, int32_t quadY) {
-  return {(splat(float(quadX)) + kQuadLaneOffsetX) + splat(0.5f) - splat(t.refX),
-          (splat(float(quadY)) + kQuadLaneOffsetY) + splat(0.5f) - splat(t.refY)};
+  return quadOffsets(t, quadCentres(quadX, quadY));
 }
 
 // Window z at the quad's pixel centres: all the early depth test needs, so quads it rejects

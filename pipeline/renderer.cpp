@@ -11,6 +11,7 @@
 #include <optional>
 #include <span>
 
+#include "interpreter/denormals.hpp"
 #include "pipeline/clip_vertex.hpp"
 #include "pipeline/clipper.hpp"
 #include "pipeline/fragment_stage.hpp"
@@ -49,6 +50,9 @@ struct alignas(64) TileWorker {
   // (RGBA8, no blending, every channel written) the shader output to convert straight from.
   uint32_t targets = 0;
   std::array<const float*, kMaxColorTargets> plainOutputs{};
+  // Per batch: the quads being shaded, and each plain target's pixels packed from them.
+  QuadBatch batch;
+  alignas(64) std::array<std::array<uint32_t, interp::kLanes>, kMaxColorTargets> packed{};
 };
 
 // Everything a draw needs beyond its inputs, kept from draw to draw so that a steady stream
@@ -239,6 +243,7 @@ interp::RunResult shadeVertices(const DrawCall& call, uint32_t shadeCount, uint3
   // clipper's w guard then drops it.
   s.records.assign(size_t(shadeCount) * instances * s.layout.clip.stride(), 0.0f);
   runChunks(s.pool.get(), shadeCount, chunks, interp::kLanes, [&](unsigned k, size_t begin, size_t end) {
+    interp::FlushDenormals flush;  // once for the part's batches, not per batch
     s.vertexResults[k] = s.vertexStages[k]->shadeRange(s.attributes, shadeCount, instances, uint32_t(begin),
                                                        uint32_t(end), s.records.data());
   });
@@ -257,70 +262,68 @@ struct FragmentContext {
   std::vector<uint32_t>* overdraw;
 };
 
-// Four RGBA8 pixels (lanes of quad slot `slot`) of a float vec4 output stored [component][lane],
-// as little-endian words whose bytes are R, G, B, A (toUnorm8 per channel).
-u32x4 packRgba8(const float* output, uint32_t slot) {
+// RGBA8 pixels of every lane of a float vec4 output stored [component][lane], as
+// little-endian words whose bytes are R, G, B, A (toUnorm8 per channel), a quad at a time.
+void packRgba8(const float* output, uint32_t* packed) {
   static_assert(std::endian::native == std::endian::little, "RGBA8 words are stored as bytes R, G, B, A");
-  u32x4 packed = {0, 0, 0, 0};
-  for (uint32_t ch = 0; ch < 4; ++ch) {
-    i32x4 bytes = toUnorm8x4(loadF32x4(output + ch * interp::kLanes + slot * kQuadLanes));
-    packed |= __builtin_convertvector(bytes, u32x4) << (8u * ch);
+  for (uint32_t lane = 0; lane < interp::kLanes; lane += kQuadLanes) {
+    u32x4 quad = {0, 0, 0, 0};
+    for (uint32_t ch = 0; ch < 4; ++ch) {
+      i32x4 bytes = toUnorm8x4(loadF32x4(output + ch * interp::kLanes + lane));
+      quad |= __builtin_convertvector(bytes, u32x4) << (8u * ch);
+    }
+    std::memcpy(packed + lane, &quad, sizeof quad);
   }
-  return packed;
 }
 
 // Shades up to kQuadsPerBatch quads and merges their fragments in order.
 bool shadeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger, const Quad* quads, uint32_t count) {
   FragmentStage& stage = *w.stage;
-  std::array<uint8_t, interp::kQuadsPerBatch> coverage{};
-  std::array<QuadBarycentrics, interp::kQuadsPerBatch> bary;  // by slot; filled for slots < `slots`
-  std::array<uint32_t, interp::kQuadsPerBatch> quadOf;          // by slot: which quad it holds
-  uint32_t slots = 0;
+  QuadBatch& b = w.batch;
+  b.slots = 0;
   for (uint32_t i = 0; i < count; ++i) {
     const Quad& q = quads[i];
     const SetupTriangle& t = *q.triangle;
-    const QuadOffsets offsets = quadOffsets(t, q.x, q.y);
-    const f32x4 z = quadDepth(t, offsets);
+    const QuadCentres centres = quadCentres(q.x, q.y);
+    const f32x4 z = quadDepth(t, quadOffsets(t, centres));
     // Early depth: the shader cannot change the outcome, so test (and write) before shading;
     // a rejected quad costs no more than its depth.
     uint32_t mask = c.earlyDepth ? merger.testDepthQuad(q.x, q.y, z, q.coverage) : q.coverage;
-    if (!mask) continue;
-    evaluateBarycentrics(t, offsets, bary[slots]);
-    bary[slots].z = z;
-    coverage[slots] = uint8_t(mask);
-    quadOf[slots] = i;
-    stage.loadQuad(slots, t, q, bary[slots], c.records.data(), c.stride);
-    ++slots;
+    if (mask) b.add(q, mask, centres, z);
   }
-  if (!slots) return true;
-  interp::RunResult r = stage.run(slots, coverage);
+  if (!b.slots) return true;
+  stage.load(b, c.records.data(), c.stride);
+  interp::RunResult r = stage.run(b);
   if (!r.ok) {
     w.error = describeFailure(stage.module(), r, "fragment");
     return false;
   }
   const uint32_t targets = w.targets;
   const std::array<const float*, kMaxColorTargets>& plain = w.plainOutputs;
+  for (uint32_t target = 0; target < targets; ++target)
+    if (plain[target]) packRgba8(plain[target], w.packed[target].data());
   const interp::LaneMask discarded = stage.discardedLanes();
-  for (uint32_t s = 0; s < slots; ++s) {
-    const Quad& q = quads[quadOf[s]];
-    w.stats.fragmentsShaded += uint32_t(std::popcount(coverage[s]));
+  for (uint32_t s = 0; s < b.slots; ++s) {
+    const Quad& q = *b.quad[s];
+    const uint32_t coverage = b.coverage[s];
+    w.stats.fragmentsShaded += uint32_t(std::popcount(coverage));
     if (c.overdraw)
       for (uint32_t l = 0; l < kQuadLanes; ++l)
-        if ((coverage[s] >> l) & 1u) ++(*c.overdraw)[size_t(quadLaneY(q.y, l)) * c.framebuffer.width() + quadLaneX(q.x, l)];
-    uint32_t live = coverage[s] & ~(discarded >> (s * kQuadLanes)) & 0xFu;
-    if (!c.earlyDepth) live = merger.testDepthQuad(q.x, q.y, stage.writesDepth() ? stage.depthQuad(s) : bary[s].z, live);
+        if ((coverage >> l) & 1u) ++(*c.overdraw)[size_t(quadLaneY(q.y, l)) * c.framebuffer.width() + quadLaneX(q.x, l)];
+    uint32_t live = coverage & ~(discarded >> (s * kQuadLanes)) & 0xFu;
+    if (!c.earlyDepth) live = merger.testDepthQuad(q.x, q.y, stage.writesDepth() ? stage.depthQuad(s) : b.depth(s), live);
     if (!live) continue;
     w.stats.fragmentsWritten += uint32_t(std::popcount(live));
     for (uint32_t target = 0; target < targets; ++target) {
-      if (const float* f = plain[target]) {
-        const u32x4 packed = packRgba8(f, s);
+      if (plain[target]) {
+        const uint32_t* pixels = w.packed[target].data() + s * kQuadLanes;
         ColorTarget& ct = c.framebuffer.colorTarget(target);
         if (live == 0xFu) {  // a whole quad: two rows of two adjacent pixels
-          std::memcpy(ct.rgba8At(q.x, q.y), &packed[0], 8);
-          std::memcpy(ct.rgba8At(q.x, q.y + 1), &packed[2], 8);
+          std::memcpy(ct.rgba8At(q.x, q.y), pixels, 8);
+          std::memcpy(ct.rgba8At(q.x, q.y + 1), pixels + 2, 8);
         } else {
           for (uint32_t l = 0; l < kQuadLanes; ++l)
-            if ((live >> l) & 1u) std::memcpy(ct.rgba8At(quadLaneX(q.x, l), quadLaneY(q.y, l)), &packed[l], 4);
+            if ((live >> l) & 1u) std::memcpy(ct.rgba8At(quadLaneX(q.x, l), quadLaneY(q.y, l)), pixels + l, 4);
         }
       } else if (stage.hasColorOutput(target)) {
         for (uint32_t l = 0; l < kQuadLanes; ++l)
@@ -394,6 +397,9 @@ void shadeFragments(const FragmentInputs& in, DrawResult& result) {
   std::atomic<uint32_t> nextTile{0};
   std::atomic<bool> failed{false};
   auto work = [&](unsigned k) {
+    // One denormal-flush scope for all of this worker's batches (setting the mode per batch
+    // stalls): the quad arithmetic around the shader runs flushed too, as on a GPU.
+    interp::FlushDenormals flush;
     TileWorker& w = tileWorkers[k];
     for (uint32_t tile; !failed && (tile = nextTile++) < rasterizer.tileCount();) {
       shadeTile(fc, w, tile);

@@ -50,7 +50,7 @@ TEST(DebugHook, SeesEveryInstructionWithItsLanesAndValues) {
       OpReturn)"), &error);
   ASSERT_TRUE(m) << error;
   std::vector<Vec4> in;
-  for (int l = 0; l < 16; ++l) in.push_back({float(l), 0, 0, 0});
+  for (uint32_t l = 0; l < interp::kLanes; ++l) in.push_back({float(l), 0, 0, 0});
   LaneRun plain = runLanes(m, in, {});
 
   interp::Batch batch(m);

@@ -27,7 +27,7 @@ TEST(GlslStd450, ElementwiseFunctions) {
       %s = OpFAdd %v4f %fl %fr
       OpStore %out0 %mx
       OpReturn)", {-1.25f, 2.5f, 0.0f, 3.0f}, {0.5f, 0.25f, 1.0f, 0.0f});
-  ASSERT_EQ(r.out.size(), 16u);
+  ASSERT_EQ(r.out.size(), interp::kLanes);
   // mix(x, y, a) = x (1 - a) + y a with a = y
   EXPECT_FLOAT_EQ(r.out[0][0], -1.25f * 0.5f + 0.5f * 0.5f);
   EXPECT_FLOAT_EQ(r.out[0][1], 2.5f * 0.75f + 0.25f * 0.25f);

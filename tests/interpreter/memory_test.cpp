@@ -119,10 +119,10 @@ TEST(Memory, UniformBlockUnpackedFromOffsets) {
   ASSERT_TRUE(batch.run(interp::kAllLanes).ok);
   const float* out = batch.floats(mod->findOutput("out0")->memoryOffset);
   for (uint32_t l = 0; l < interp::kLanes; ++l) {
-    EXPECT_FLOAT_EQ(out[0 * 16 + l], 1.5f);
-    EXPECT_FLOAT_EQ(out[1 * 16 + l], 2.5f);
-    EXPECT_FLOAT_EQ(out[2 * 16 + l], 3.5f);
-    EXPECT_FLOAT_EQ(out[3 * 16 + l], l % 2 ? 20.0f : 10.0f);
+    EXPECT_FLOAT_EQ(out[0 * interp::kLanes + l], 1.5f);
+    EXPECT_FLOAT_EQ(out[1 * interp::kLanes + l], 2.5f);
+    EXPECT_FLOAT_EQ(out[2 * interp::kLanes + l], 3.5f);
+    EXPECT_FLOAT_EQ(out[3 * interp::kLanes + l], l % 2 ? 20.0f : 10.0f);
   }
 }
 
