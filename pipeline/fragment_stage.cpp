@@ -110,21 +110,26 @@ void FragmentStage::bindVaryings(const VertexOutputLayout& layout, const fronten
       if (member) found = nullptr;
     }
   }
+  size_t components = 0;
+  for (const Varying& v : varyings_) components += v.words;
+  coefficients_.resize(3 * components);  // keeps its capacity: a draw allocates nothing here
+  constant_.resize(varyings_.size());
 }
 
 void FragmentStage::computeCoefficients(const SetupTriangle& t, const float* records, uint32_t stride) {
   coefficientsOf_ = &t;
-  coefficients_.clear();
-  constant_.clear();
   const bool back = !t.frontFacing && twoSided_;
-  for (const Varying& v : varyings_) {
+  float* k = coefficients_.data();  // sized by bindVaryings: 3 floats per varying component
+  for (size_t i = 0; i < varyings_.size(); ++i) {
+    const Varying& v = varyings_[i];
     const int32_t offset = (back && v.back >= 0) ? v.back : v.front;
-    constant_.push_back(offset < 0 || v.mode == InterpolationMode::Flat);
-    for (uint32_t c = 0; c < v.words; ++c) {
+    constant_[i] = offset < 0 || v.mode == InterpolationMode::Flat;
+    for (uint32_t c = 0; c < v.words; ++c, k += 3) {
       if (offset < 0) {  // nothing feeds it: zeros (the linker reports real mismatches)
-        coefficients_.insert(coefficients_.end(), {0.0f, 0.0f, 0.0f});
+        k[0] = k[1] = k[2] = 0.0f;
       } else if (v.mode == InterpolationMode::Flat) {
-        coefficients_.insert(coefficients_.end(), {records[size_t(t.provokingVertex) * stride + offset + c], 0.0f, 0.0f});
+        k[0] = records[size_t(t.provokingVertex) * stride + offset + c];
+        k[1] = k[2] = 0.0f;
       } else {
         // a = w0 a0 + w1 a1 + w2 a2 with perspective-correct (smooth) or screen-linear weights,
         // evaluated as a0 + w1 (a1 - a0) + w2 (a2 - a0) (w0 = 1 - w1 - w2) so that a varying
@@ -133,7 +138,7 @@ void FragmentStage::computeCoefficients(const SetupTriangle& t, const float* rec
         const float a0 = records[size_t(t.vertex[0]) * stride + offset + c];
         const float a1 = records[size_t(t.vertex[1]) * stride + offset + c];
         const float a2 = records[size_t(t.vertex[2]) * stride + offset + c];
-        coefficients_.insert(coefficients_.end(), {a0, a1 - a0, a2 - a0});
+        k[0] = a0, k[1] = a1 - a0, k[2] = a2 - a0;
       }
     }
   }

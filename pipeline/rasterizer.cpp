@@ -4,6 +4,7 @@
 #include "pipeline/rasterizer.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 
 namespace pipette::pipeline {
 
@@ -39,14 +40,26 @@ namespace {
 
 using i64x4 = int64_t __attribute__((vector_size(32)));
 
+// Bit l set when lane l of `edges` (the OR of a quad lane's three edge values) is >= 0, that
+// is when its sign bit is clear: with AVX one instruction reads the four sign bits.
+inline uint8_t insideLanes(i64x4 edges) {
+#if defined(__AVX__)
+  using f64x4 = double __attribute__((vector_size(32)));
+  return uint8_t(~__builtin_ia32_movmskpd256(f64x4(edges)) & 0xF);  // a vector cast is a bit cast
+#else
+  const i64x4 inside = edges >= 0;
+  return uint8_t((inside[0] & 1) | (inside[1] & 2) | (inside[2] & 4) | (inside[3] & 8));
+#endif
+}
+
 // Rows of a box at most this many quads wide are walked whole, without the interval bounds.
 constexpr int32_t kNarrowBoxQuads = 4;
 
-// floor(a / b) for a >= 0, b > 0 through a double division (an integer one costs several
-// times more) corrected to the exact quotient: a and b are below 2^53, so the estimate is off
-// by at most one.
-int64_t floorDivide(int64_t a, int64_t b) {
-  int64_t q = int64_t(double(a) / double(b));
+// floor(a / b) for a >= 0, b > 0 through a multiplication by inverse = 1 / b (an integer
+// division costs several times more, a double one still tens of cycles per row) corrected to
+// the exact quotient: a and b are below 2^53, so the estimate is off by at most one.
+int64_t floorDivide(int64_t a, int64_t b, double inverse) {
+  int64_t q = int64_t(double(a) * inverse);
   if (q * b > a) --q;
   else if ((q + 1) * b <= a) ++q;
   return q;
@@ -73,6 +86,9 @@ void Rasterizer::rasterizeTriangle(const SetupTriangle& t, int32_t x0, int32_t y
     laneOffset[e] = i64x4{0, stepX[e], stepY[e], stepX[e] + stepY[e]};
     worst[e] = std::min<int64_t>(stepX[e], 0) + std::min<int64_t>(stepY[e], 0);
   }
+  // The row intervals below divide by |2 stepX| on every row: the reciprocals once.
+  double inverseStep[3];
+  for (int e = 0; e < 3; ++e) inverseStep[e] = stepX[e] != 0 ? 1.0 / double(2 * std::abs(stepX[e])) : 0.0;
   const int32_t lastQuad = (x1 - qx0) / 2;
   for (int32_t qy = qy0; qy <= y1; qy += 2) {
     // Each edge is linear along the row, so the quads that can hold coverage form one
@@ -84,8 +100,8 @@ void Rasterizer::rasterizeTriangle(const SetupTriangle& t, int32_t x0, int32_t y
       const int64_t best = row[e] + std::max<int64_t>(stepX[e], 0) + std::max<int64_t>(stepY[e], 0);
       const int64_t step = 2 * stepX[e];
       if (best >= 0 && step >= 0) continue;
-      if (step > 0) first = std::max(first, floorDivide(-best + step - 1, step));
-      else if (step < 0) last = std::min(last, best < 0 ? int64_t(-1) : floorDivide(best, -step));
+      if (step > 0) first = std::max(first, floorDivide(-best + step - 1, step, inverseStep[e]));
+      else if (step < 0) last = std::min(last, best < 0 ? int64_t(-1) : floorDivide(best, -step, inverseStep[e]));
       else last = -1;
     }
     int64_t e0 = row[0] + first * 2 * stepX[0], e1 = row[1] + first * 2 * stepX[1], e2 = row[2] + first * 2 * stepX[2];
@@ -100,8 +116,7 @@ void Rasterizer::rasterizeTriangle(const SetupTriangle& t, int32_t x0, int32_t y
         coverage = 0xF;
       } else {
         const i64x4 edges = (e0 + laneOffset[0]) | (e1 + laneOffset[1]) | (e2 + laneOffset[2]);
-        const i64x4 inside = edges >= 0;
-        coverage = uint8_t((inside[0] & 1) | (inside[1] & 2) | (inside[2] & 4) | (inside[3] & 8));
+        coverage = insideLanes(edges);
       }
       coverage &= rowMask & colMask;
       if (coverage) out.push_back({qx, qy, &t, coverage});
