@@ -262,6 +262,17 @@ bool ModuleDecoder::splitInstructions(std::span<const uint32_t> words) {
   return true;
 }
 
+void ModuleDecoder::countUses(std::span<const RawInstruction> body, uint32_t bound) {
+  d_.uses.assign(bound, 0);
+  for (const RawInstruction& ri : body) {
+    bool hasResult = false, hasType = false;
+    spv::HasResultAndType(ri.op, &hasResult, &hasType);
+    const uint32_t first = 1 + (hasType ? 1 : 0) + (hasResult ? 1 : 0);
+    for (uint32_t i = first; i < ri.wordCount; ++i)
+      if (ri.w[i] < bound) ++d_.uses[ri.w[i]];
+  }
+}
+
 DecodeResult ModuleDecoder::run(std::span<const uint32_t> words) {
   Module& m = d_.module();
   DecodeResult result;
@@ -280,8 +291,10 @@ DecodeResult ModuleDecoder::run(std::span<const uint32_t> words) {
       d_.refuse(RawInstruction{}, "the module has no vertex or fragment entry point");
     for (size_t i = 0; i < firstFunction && !d_.failed(); ++i)
       if (raw_[i].op == spv::OpVariable) decodeGlobalVariable(raw_[i]);
-    if (!d_.failed())
+    if (!d_.failed()) {
+      countUses(std::span<const RawInstruction>(raw_).subspan(firstFunction), words[3]);
       decodeFunctions(std::span<const RawInstruction>(raw_).subspan(firstFunction));
+    }
     if (!d_.failed()) {
       auto it = d_.functionIndexById.find(entryId_);
       if (it == d_.functionIndexById.end()) d_.refuse(RawInstruction{}, "entry point function missing");

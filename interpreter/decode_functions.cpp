@@ -217,6 +217,7 @@ void ModuleDecoder::lowerFunction(const RawFunction& rf, uint32_t functionIndex)
                 "malformed SPIR-V: a block without a terminator");
       return;
     }
+    d_.blockStart = block.firstInstruction;
     for (const RawInstruction* ri : rb.instructions) {
       if (isTerminator(ri->op)) lowerTerminator(rb, *ri);
       else lowerInstruction(*ri);

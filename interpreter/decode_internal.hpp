@@ -43,6 +43,9 @@ class ModuleDecoder {
                     bool rowMajor, BufferVariable& out);
   void finishInterface();
 
+  // Decoder::uses for the function bodies (ids below `bound`).
+  void countUses(std::span<const RawInstruction> body, uint32_t bound);
+
   // decode_functions.cpp
   void decodeFunctions(std::span<const RawInstruction> body);
   struct RawBlock {

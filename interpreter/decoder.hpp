@@ -75,8 +75,13 @@ class Decoder {
   std::unordered_map<uint64_t, std::string> memberNames;  // (type << 32 | member) -> name
   std::unordered_map<uint32_t, std::vector<uint32_t>> constWords;  // constant id -> its words
 
-  // Set per decoded function body.
+  // How many times each id is an operand in the function bodies, counting every operand word
+  // (a literal that happens to equal an id counts too, which only errs on the safe side).
+  std::vector<uint32_t> uses;
+
+  // Set per decoded function body, and per block: its first instruction in Module::instructions.
   uint32_t currentFunction = 0;
+  uint32_t blockStart = 0;
   std::unordered_map<uint32_t, uint32_t> blockIndexByLabel;  // function-relative
 
  private:
@@ -90,6 +95,7 @@ bool lowerArithmetic(Decoder& d, const RawInstruction& ri);
 bool lowerLogic(Decoder& d, const RawInstruction& ri);
 bool lowerConversion(Decoder& d, const RawInstruction& ri);
 bool lowerComposite(Decoder& d, const RawInstruction& ri);
+Handler concatenateHandler();  // OpCompositeConstruct's, for store forwarding (ops_memory.cpp)
 bool lowerMemory(Decoder& d, const RawInstruction& ri);
 bool lowerDerivative(Decoder& d, const RawInstruction& ri);
 bool lowerImage(Decoder& d, const RawInstruction& ri);

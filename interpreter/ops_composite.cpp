@@ -85,6 +85,8 @@ bool aliasResult(Decoder& d, uint32_t typeId, uint32_t id, uint32_t source, uint
 
 }  // namespace
 
+Handler concatenateHandler() { return opConcatenate; }
+
 bool lowerComposite(Decoder& d, const RawInstruction& ri) {
   switch (ri.op) {
     case spv::OpCompositeConstruct: {

@@ -95,9 +95,29 @@ void lowerLoad(Decoder& d, const RawInstruction& ri) {
   }
 }
 
+// Store forwarding: `OpStore %var %v` right after the instruction that made %v, when the store
+// is %v's only use, lets that instruction write %var's words itself. Only for composite
+// construction (vec4(color, 1.0) into an output, the commonest store): its copies honour
+// divergence exactly as the store's masked copy does, and it reads only its pieces, which
+// must not overlap the variable.
+bool forwardIntoStore(Decoder& d, uint32_t valueId, uint32_t valueReg, uint32_t target, uint32_t words) {
+  Module& m = d.module();
+  if (valueId >= d.uses.size() || d.uses[valueId] != 1) return false;
+  if (m.instructions.size() <= d.blockStart) return false;  // nothing before it in this block
+  Instruction& last = m.instructions.back();
+  if (last.handler != concatenateHandler() || last.result != valueReg || last.resultId != valueId) return false;
+  const uint32_t end = target + words * uint32_t(kLanes);
+  const uint32_t* pieces = m.extra.data() + last.extra;
+  for (uint32_t i = 0; i < last.extraCount; i += 2)
+    if (pieces[i] < end && target < pieces[i] + pieces[i + 1] * uint32_t(kLanes)) return false;
+  last.result = target;
+  return true;
+}
+
 void lowerStore(Decoder& d, const RawInstruction& ri, uint32_t pointerId, uint32_t valueReg) {
   uint32_t words = d.type(d.pointeeType(pointerId)).words;
   if (auto p = d.staticPointer(pointerId)) {
+    if (ri.op == spv::OpStore && forwardIntoStore(d, ri.operand(2), valueReg, *p, words)) return;
     Instruction& in = d.emit(ri, opStoreStatic, *p);
     in.a = valueReg;
     in.n = words;

@@ -2,6 +2,7 @@
 #include "pipeline/fragment_stage.hpp"
 
 #include <cstring>
+#include <type_traits>
 #include <spirv/unified1/spirv.hpp>
 
 namespace pipette::pipeline {
@@ -161,46 +162,55 @@ void FragmentStage::load(const QuadBatch& b, const float* records, uint32_t stri
   }
 }
 
-// Lanes base .. base+N-1 of triangle t, a quad vector at a time: N = 4 is one quad, N = kLanes
-// the whole batch, whose quads past the last slot are computed but never run. What depends
-// only on the triangle (plane coefficients, varying coefficients) is read once for all of them.
+// Lanes base .. base+N-1 of triangle t: N = 4 is one quad, N = kLanes the whole batch, whose
+// lanes past the last slot are computed but never run. The arithmetic is evaluateBarycentrics'
+// (interpolation.hpp), lane for lane; what depends only on the triangle is read once.
 template <size_t N>
 void FragmentStage::loadLanes(const QuadBatch& b, uint32_t base, const SetupTriangle& t) {
-  constexpr size_t kQuads = N / kQuadLanes;
-  std::array<QuadBarycentrics, kQuads> bary;
-  std::array<QuadCentres, kQuads> centre;
-  for (size_t q = 0; q < kQuads; ++q) {
-    const uint32_t lane = base + uint32_t(q * kQuadLanes);
-    centre[q] = {loadF32x4(b.x.data() + lane), loadF32x4(b.y.data() + lane)};
-    evaluateBarycentrics(t, quadOffsets(t, centre[q]), bary[q]);
+  using V = std::conditional_t<N == kQuadLanes, f32x4, f32xWide>;
+  constexpr size_t kWidth = sizeof(V) / sizeof(float), kChunks = N / kWidth;
+  V l1[kChunks], l2[kChunks], p1[kChunks], p2[kChunks], oneOverW[kChunks];
+  auto plane = [&](const PlaneEquation& p, V dx, V dy) [[gnu::always_inline]] {
+    return splatAs<V>(p.value) + splatAs<V>(p.dx) * dx + splatAs<V>(p.dy) * dy;
+  };
+  const V one = splatAs<V>(1.0f), zero = splatAs<V>(0.0f);
+  for (size_t c = 0; c < kChunks; ++c) {
+    const V dx = loadAs<V>(b.x.data() + base + c * kWidth) - splatAs<V>(t.refX);
+    const V dy = loadAs<V>(b.y.data() + base + c * kWidth) - splatAs<V>(t.refY);
+    l1[c] = plane(t.lambda1, dx, dy);
+    l2[c] = plane(t.lambda2, dx, dy);
+    const V l0 = one - l1[c] - l2[c];
+    const V q0 = l0 * splatAs<V>(t.vertexOneOverW[0]), q1 = l1[c] * splatAs<V>(t.vertexOneOverW[1]);
+    const V q2 = l2[c] * splatAs<V>(t.vertexOneOverW[2]);
+    const V sum = q0 + q1 + q2;  // the 1/w plane, from the same barycentrics
+    const V inv = sum != zero ? one / sum : zero;
+    p1[c] = q1 * inv;
+    p2[c] = q2 * inv;
+    oneOverW[c] = sum;
   }
   const float* k = coefficients_.data();
   for (size_t i = 0; i < varyings_.size(); ++i) {
     const Varying& v = varyings_[i];
-    float* dst = batch_.floats(v.memoryOffset) + base;  // component c, quad q at dst[c * kLanes + 4q]
+    float* dst = batch_.floats(v.memoryOffset) + base;  // component comp at dst[comp * kLanes]
     if (constant_[i]) {
-      for (uint32_t c = 0; c < v.words; ++c, k += 3)
-        for (size_t q = 0; q < kQuads; ++q) storeF32x4(dst + c * kLanes + q * kQuadLanes, splat(k[0]));
+      for (uint32_t comp = 0; comp < v.words; ++comp, k += 3)
+        for (size_t c = 0; c < kChunks; ++c) storeAs(dst + comp * kLanes + c * kWidth, splatAs<V>(k[0]));
       continue;
     }
     const bool smooth = v.mode == InterpolationMode::Smooth;
-    for (uint32_t c = 0; c < v.words; ++c, k += 3) {
-      const f32x4 k0 = splat(k[0]), k1 = splat(k[1]), k2 = splat(k[2]);
-      for (size_t q = 0; q < kQuads; ++q) {
-        const auto& w = smooth ? bary[q].perspective : bary[q].linear;
-        storeF32x4(dst + c * kLanes + q * kQuadLanes, k0 + w[1] * k1 + w[2] * k2);
-      }
+    const V* w1 = smooth ? p1 : l1;
+    const V* w2 = smooth ? p2 : l2;
+    for (uint32_t comp = 0; comp < v.words; ++comp, k += 3) {
+      const V k0 = splatAs<V>(k[0]), k1 = splatAs<V>(k[1]), k2 = splatAs<V>(k[2]);
+      for (size_t c = 0; c < kChunks; ++c) storeAs(dst + comp * kLanes + c * kWidth, k0 + w1[c] * k1 + w2[c] * k2);
     }
   }
   if (fragCoord_) {  // GL window coordinates: pixel centres, y up from the bottom row
     float* dst = batch_.floats(fragCoord_->memoryOffset) + base;
-    for (size_t q = 0; q < kQuads; ++q) {
-      const uint32_t lane = uint32_t(q * kQuadLanes);
-      storeF32x4(dst + 0 * kLanes + lane, centre[q].x);
-      storeF32x4(dst + 1 * kLanes + lane, centre[q].y);
-      storeF32x4(dst + 2 * kLanes + lane, loadF32x4(b.z.data() + base + lane));
-      storeF32x4(dst + 3 * kLanes + lane, bary[q].oneOverW);
-    }
+    std::memcpy(dst + 0 * kLanes, b.x.data() + base, N * sizeof(float));
+    std::memcpy(dst + 1 * kLanes, b.y.data() + base, N * sizeof(float));
+    std::memcpy(dst + 2 * kLanes, b.z.data() + base, N * sizeof(float));
+    for (size_t c = 0; c < kChunks; ++c) storeAs(dst + 3 * kLanes + c * kWidth, oneOverW[c]);
   }
   if (frontFacing_) {
     uint32_t* dst = batch_.words(frontFacing_->memoryOffset) + base;

@@ -43,4 +43,34 @@ inline i32x4 toUnorm8x4(f32x4 v) {
   return __builtin_convertvector(c * splat(255.0f) + splat(0.5f), i32x4);
 }
 
+// Vectors for work on a whole batch of lanes: the widest the target handles natively (eight
+// lanes with AVX; GCC splits wider generic vectors badly, a select becoming per-lane branches),
+// used a chunk at a time.
+#if defined(__AVX__)
+using f32xWide = float __attribute__((vector_size(32)));
+using i32xWide = int32_t __attribute__((vector_size(32)));
+using u32xWide = uint32_t __attribute__((vector_size(32)));
+#else
+using f32xWide = f32x4;
+using i32xWide = i32x4;
+using u32xWide = u32x4;
+#endif
+
+// The same operations on either width. splatAs: every lane v; x - (+0) is x for every x,
+// -0.0 included (which `V{} + v` would make +0.0), so the subtraction folds away.
+template <class V>
+[[gnu::always_inline]] inline V splatAs(float v) {
+  return v - V{};
+}
+template <class V>
+[[gnu::always_inline]] inline V loadAs(const float* p) {
+  V v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+template <class V>
+[[gnu::always_inline]] inline void storeAs(void* p, V v) {
+  std::memcpy(p, &v, sizeof v);
+}
+
 }  // namespace pipette::pipeline

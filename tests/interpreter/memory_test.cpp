@@ -4,6 +4,8 @@
 
 #include <cstring>
 
+#include <spirv/unified1/spirv.hpp>
+
 #include "tests/interpreter/spirv_fixture.hpp"
 
 namespace pipette::test {
@@ -70,6 +72,66 @@ TEST(Memory, StoresUnderDivergenceOnlyTouchActiveLanes) {
   LaneRun r = runLanes(m, a, b);
   ASSERT_TRUE(r.result.ok);
   for (int l = 0; l < 16; ++l) EXPECT_FLOAT_EQ(r.out[l][3], l % 2 == 0 ? 10.0f : float(l)) << l;
+}
+
+// How many decoded instructions are stores (forwarded stores are not decoded at all).
+size_t storeCount(const interp::Module& m) {
+  size_t n = 0;
+  for (const interp::Instruction& in : m.instructions) n += in.opcode == spv::OpStore;
+  return n;
+}
+
+TEST(Memory, ForwardedStoreUnderDivergenceOnlyTouchesActiveLanes) {
+  // The composite is built straight into out0 (its only use is the store), inside a branch
+  // half the lanes take: the other half keep what the first store wrote.
+  auto m = buildFragment("", R"(
+      OpStore %out0 %b
+      %x = OpCompositeExtract %f32 %a 0
+      %c = OpFOrdLessThan %bool %x %f1
+      OpSelectionMerge %merge None
+      OpBranchConditional %c %then %merge
+   %then = OpLabel
+      %y = OpCompositeExtract %f32 %a 1
+      %v = OpCompositeConstruct %v4f %y %x %f0 %f1
+      OpStore %out0 %v
+      OpBranch %merge
+  %merge = OpLabel
+      OpReturn)");
+  ASSERT_TRUE(m);
+  EXPECT_EQ(storeCount(*m), 1u);  // the store of %b; the one of %v was forwarded
+  std::vector<Vec4> a, b;
+  for (uint32_t l = 0; l < interp::kLanes; ++l) {
+    a.push_back({float(l % 2), float(l), 10, 10});
+    b.push_back({-1, -2, -3, float(100 + l)});
+  }
+  LaneRun r = runLanes(m, a, b);
+  ASSERT_TRUE(r.result.ok);
+  for (uint32_t l = 0; l < interp::kLanes; ++l) {
+    const bool took = l % 2 == 0;
+    EXPECT_FLOAT_EQ(r.out[l][0], took ? float(l) : -1.0f) << l;
+    EXPECT_FLOAT_EQ(r.out[l][1], took ? 0.0f : -2.0f) << l;
+    EXPECT_FLOAT_EQ(r.out[l][3], took ? 1.0f : float(100 + l)) << l;
+  }
+}
+
+TEST(Memory, StoreOfAValueUsedTwiceIsKept) {
+  // %v is stored and used again: it needs its own register, so the store stays a copy.
+  auto m = buildFragment("%poutf = OpTypePointer Output %f32", R"(
+      %x = OpCompositeExtract %f32 %a 0
+      %v = OpCompositeConstruct %v4f %x %x %f0 %f1
+      OpStore %out0 %v
+      %w = OpFAdd %v4f %v %v
+      %z = OpCompositeExtract %f32 %w 0
+      %p = OpAccessChain %poutf %out0 %i2
+      OpStore %p %z
+      OpReturn)");
+  ASSERT_TRUE(m);
+  EXPECT_EQ(storeCount(*m), 2u);
+  LaneRun r = runLanes(m, {{3, 0, 0, 0}}, {});
+  ASSERT_TRUE(r.result.ok);
+  EXPECT_FLOAT_EQ(r.out[0][0], 3.0f);
+  EXPECT_FLOAT_EQ(r.out[0][2], 6.0f);
+  EXPECT_FLOAT_EQ(r.out[0][3], 1.0f);
 }
 
 TEST(Memory, UniformBlockUnpackedFromOffsets) {
