@@ -2,7 +2,6 @@
 #include "pipeline/fragment_stage.hpp"
 
 #include <cstring>
-#include <type_traits>
 #include <spirv/unified1/spirv.hpp>
 
 namespace pipette::pipeline {
@@ -146,37 +145,36 @@ void FragmentStage::computeCoefficients(const SetupTriangle& t, const float* rec
 }
 
 void FragmentStage::load(const QuadBatch& b, const float* records, uint32_t stride) {
-  // Quads come triangle by triangle. When every slot holds the same triangle (most batches
-  // of large triangles) the whole batch is loaded at once; otherwise quad by quad.
-  const SetupTriangle& first = *b.quad[0]->triangle;
-  bool one = true;
-  for (uint32_t s = 1; s < b.slots; ++s) one &= b.quad[s]->triangle == &first;
-  if (one) {
-    if (&first != coefficientsOf_) computeCoefficients(first, records, stride);
-    return loadLanes<interp::kLanes>(b, 0, first);
-  }
-  for (uint32_t s = 0; s < b.slots; ++s) {
-    const SetupTriangle& t = *b.quad[s]->triangle;
+  // Quads come triangle by triangle, so the slots of one triangle are consecutive: each such
+  // run is loaded with wide vectors, and a quad vector for a last quad that does not fill one.
+  constexpr uint32_t kWide = laneCount<f32xWide>;
+  for (uint32_t first = 0; first < b.slots;) {
+    const SetupTriangle& t = *b.quad[first]->triangle;
+    uint32_t end = first + 1;
+    while (end < b.slots && b.quad[end]->triangle == &t) ++end;
     if (&t != coefficientsOf_) computeCoefficients(t, records, stride);
-    loadLanes<kQuadLanes>(b, s * kQuadLanes, t);
+    const uint32_t base = first * kQuadLanes, lanes = (end - first) * kQuadLanes;
+    if (lanes >= kWide) loadLanes<f32xWide>(b, base, lanes / kWide, t);
+    if (lanes % kWide) loadLanes<f32x4>(b, base + lanes / kWide * kWide, 1, t);
+    first = end;
   }
 }
 
-// Lanes base .. base+N-1 of triangle t: N = 4 is one quad, N = kLanes the whole batch, whose
-// lanes past the last slot are computed but never run. The arithmetic is evaluateBarycentrics'
-// (interpolation.hpp), lane for lane; what depends only on the triangle is read once.
-template <size_t N>
-void FragmentStage::loadLanes(const QuadBatch& b, uint32_t base, const SetupTriangle& t) {
-  using V = std::conditional_t<N == kQuadLanes, f32x4, f32xWide>;
-  constexpr size_t kWidth = sizeof(V) / sizeof(float), kChunks = N / kWidth;
-  V l1[kChunks], l2[kChunks], p1[kChunks], p2[kChunks], oneOverW[kChunks];
+// `chunks` vectors V of lanes from `base` on, all of triangle t. The arithmetic is
+// evaluateBarycentrics' (interpolation.hpp), lane for lane; what depends only on the triangle
+// is read once for all the chunks.
+template <class V>
+void FragmentStage::loadLanes(const QuadBatch& b, uint32_t base, uint32_t chunks, const SetupTriangle& t) {
+  constexpr uint32_t kWidth = laneCount<V>, kMaxChunks = uint32_t(kLanes) / kWidth;
+  V l1[kMaxChunks], l2[kMaxChunks], p1[kMaxChunks], p2[kMaxChunks], oneOverW[kMaxChunks];
   auto plane = [&](const PlaneEquation& p, V dx, V dy) [[gnu::always_inline]] {
     return splatAs<V>(p.value) + splatAs<V>(p.dx) * dx + splatAs<V>(p.dy) * dy;
   };
   const V one = splatAs<V>(1.0f), zero = splatAs<V>(0.0f);
-  for (size_t c = 0; c < kChunks; ++c) {
-    const V dx = loadAs<V>(b.x.data() + base + c * kWidth) - splatAs<V>(t.refX);
-    const V dy = loadAs<V>(b.y.data() + base + c * kWidth) - splatAs<V>(t.refY);
+  for (uint32_t c = 0; c < chunks; ++c) {
+    const uint32_t lane = base + c * kWidth;
+    const V dx = loadAs<V>(b.x.data() + lane) - splatAs<V>(t.refX);
+    const V dy = loadAs<V>(b.y.data() + lane) - splatAs<V>(t.refY);
     l1[c] = plane(t.lambda1, dx, dy);
     l2[c] = plane(t.lambda2, dx, dy);
     const V l0 = one - l1[c] - l2[c];
@@ -194,7 +192,7 @@ void FragmentStage::loadLanes(const QuadBatch& b, uint32_t base, const SetupTria
     float* dst = batch_.floats(v.memoryOffset) + base;  // component comp at dst[comp * kLanes]
     if (constant_[i]) {
       for (uint32_t comp = 0; comp < v.words; ++comp, k += 3)
-        for (size_t c = 0; c < kChunks; ++c) storeAs(dst + comp * kLanes + c * kWidth, splatAs<V>(k[0]));
+        for (uint32_t c = 0; c < chunks; ++c) storeAs(dst + comp * kLanes + c * kWidth, splatAs<V>(k[0]));
       continue;
     }
     const bool smooth = v.mode == InterpolationMode::Smooth;
@@ -202,23 +200,24 @@ void FragmentStage::loadLanes(const QuadBatch& b, uint32_t base, const SetupTria
     const V* w2 = smooth ? p2 : l2;
     for (uint32_t comp = 0; comp < v.words; ++comp, k += 3) {
       const V k0 = splatAs<V>(k[0]), k1 = splatAs<V>(k[1]), k2 = splatAs<V>(k[2]);
-      for (size_t c = 0; c < kChunks; ++c) storeAs(dst + comp * kLanes + c * kWidth, k0 + w1[c] * k1 + w2[c] * k2);
+      for (uint32_t c = 0; c < chunks; ++c) storeAs(dst + comp * kLanes + c * kWidth, k0 + w1[c] * k1 + w2[c] * k2);
     }
   }
+  const uint32_t lanes = chunks * kWidth;
   if (fragCoord_) {  // GL window coordinates: pixel centres, y up from the bottom row
     float* dst = batch_.floats(fragCoord_->memoryOffset) + base;
-    std::memcpy(dst + 0 * kLanes, b.x.data() + base, N * sizeof(float));
-    std::memcpy(dst + 1 * kLanes, b.y.data() + base, N * sizeof(float));
-    std::memcpy(dst + 2 * kLanes, b.z.data() + base, N * sizeof(float));
-    for (size_t c = 0; c < kChunks; ++c) storeAs(dst + 3 * kLanes + c * kWidth, oneOverW[c]);
+    std::memcpy(dst + 0 * kLanes, b.x.data() + base, lanes * sizeof(float));
+    std::memcpy(dst + 1 * kLanes, b.y.data() + base, lanes * sizeof(float));
+    std::memcpy(dst + 2 * kLanes, b.z.data() + base, lanes * sizeof(float));
+    for (uint32_t c = 0; c < chunks; ++c) storeAs(dst + 3 * kLanes + c * kWidth, oneOverW[c]);
   }
   if (frontFacing_) {
     uint32_t* dst = batch_.words(frontFacing_->memoryOffset) + base;
-    for (size_t l = 0; l < N; ++l) dst[l] = t.frontFacing ? 1u : 0u;
+    for (uint32_t l = 0; l < lanes; ++l) dst[l] = t.frontFacing ? 1u : 0u;
   }
   if (pointCoord_) {
     float* dst = batch_.floats(pointCoord_->memoryOffset) + base;
-    for (size_t l = 0; l < N; ++l) {
+    for (uint32_t l = 0; l < lanes; ++l) {
       std::array<float, 2> pc = pointCoord(t, b.x[base + l], b.y[base + l]);
       dst[l] = pc[0];
       dst[kLanes + l] = pc[1];

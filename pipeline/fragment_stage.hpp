@@ -93,10 +93,10 @@ class FragmentStage {
   // interpolate, {value, 0, 0} for flat and unfed ones. Quads of one triangle come in runs,
   // so this is done once per run rather than once per quad.
   void computeCoefficients(const SetupTriangle& t, const float* records, uint32_t stride);
-  // Loads lanes base .. base+N-1 of `b` from triangle `t`: one quad (N = 4) or every lane
-  // of the batch (N = kLanes) when all its quads are of `t`.
-  template <size_t N>
-  void loadLanes(const QuadBatch& b, uint32_t base, const SetupTriangle& t);
+  // Loads `chunks` times laneCount<V> lanes of `b` from `base` on, all of triangle `t`: V is
+  // a quad vector or a wide one (quad_simd.hpp).
+  template <class V>
+  void loadLanes(const QuadBatch& b, uint32_t base, uint32_t chunks, const SetupTriangle& t);
 
   std::shared_ptr<const interp::Module> module_;
   interp::Batch batch_;

@@ -56,6 +56,9 @@ using i32xWide = i32x4;
 using u32xWide = u32x4;
 #endif
 
+template <class V>
+constexpr uint32_t laneCount = uint32_t(sizeof(V) / sizeof(float));
+
 // The same operations on either width. splatAs: every lane v; x - (+0) is x for every x,
 // -0.0 included (which `V{} + v` would make +0.0), so the subtraction folds away.
 template <class V>

@@ -81,15 +81,15 @@ void Rasterizer::rasterizeTriangle(const SetupTriangle& t, int32_t x0, int32_t y
   // Edge e at the quad's lanes is its value at lane 0 plus laneOffset[e]; a lane is inside when
   // all three are >= 0, that is when their bitwise OR is (no sign bit set).
   i64x4 laneOffset[3];
-  int64_t worst[3];  // an edge's smallest lane offset: min over {0, stepX, stepY, stepX + stepY}
-  for (int e = 0; e < 3; ++e) {
-    laneOffset[e] = i64x4{0, stepX[e], stepY[e], stepX[e] + stepY[e]};
-    worst[e] = std::min<int64_t>(stepX[e], 0) + std::min<int64_t>(stepY[e], 0);
-  }
+  for (int e = 0; e < 3; ++e) laneOffset[e] = i64x4{0, stepX[e], stepY[e], stepX[e] + stepY[e]};
   // The row intervals below divide by |2 stepX| on every row: the reciprocals once.
   double inverseStep[3];
   for (int e = 0; e < 3; ++e) inverseStep[e] = stepX[e] != 0 ? 1.0 / double(2 * std::abs(stepX[e])) : 0.0;
   const int32_t lastQuad = (x1 - qx0) / 2;
+  // Room for every quad of the box, trimmed to the covered ones at the end.
+  size_t kept = out.size();
+  out.resize(kept + size_t(lastQuad + 1) * size_t((y1 - qy0) / 2 + 1));
+  Quad* quads = out.data();
   for (int32_t qy = qy0; qy <= y1; qy += 2) {
     // Each edge is linear along the row, so the quads that can hold coverage form one
     // interval [first, last]: an edge's best value over a quad's four lanes at quad k is
@@ -110,20 +110,17 @@ void Rasterizer::rasterizeTriangle(const SetupTriangle& t, int32_t x0, int32_t y
     const uint8_t rowMask = uint8_t((qy >= y0 ? 0x3u : 0u) | (qy + 1 <= y1 ? 0xCu : 0u));
     for (int32_t qx = qx0 + int32_t(2 * first); qx <= qx0 + int32_t(2 * last); qx += 2) {
       const uint8_t colMask = uint8_t((qx >= x0 ? 0x5u : 0u) | (qx + 1 <= x1 ? 0xAu : 0u));
-      uint8_t coverage;
-      // Most quads of a large triangle are wholly inside: every edge's smallest lane is >= 0.
-      if (((e0 + worst[0]) | (e1 + worst[1]) | (e2 + worst[2])) >= 0) {
-        coverage = 0xF;
-      } else {
-        const i64x4 edges = (e0 + laneOffset[0]) | (e1 + laneOffset[1]) | (e2 + laneOffset[2]);
-        coverage = insideLanes(edges);
-      }
-      coverage &= rowMask & colMask;
-      if (coverage) out.push_back({qx, qy, &t, coverage});
+      const i64x4 edges = (e0 + laneOffset[0]) | (e1 + laneOffset[1]) | (e2 + laneOffset[2]);
+      const uint8_t coverage = insideLanes(edges) & rowMask & colMask;
+      // Without a branch (which small triangles would mispredict half the time): the quad is
+      // written to the next slot, and kept by advancing past it only when it has coverage.
+      quads[kept] = {qx, qy, &t, coverage};
+      kept += coverage != 0;
       e0 += 2 * stepX[0], e1 += 2 * stepX[1], e2 += 2 * stepX[2];
     }
     for (int e = 0; e < 3; ++e) row[e] += 2 * stepY[e];
   }
+  out.resize(kept);
 }
 
 void Rasterizer::rasterizeTile(uint32_t tile, std::vector<Quad>& out) const {

@@ -267,7 +267,7 @@ struct FragmentContext {
 // on wide vectors.
 void packRgba8(const float* output, uint32_t* packed) {
   static_assert(std::endian::native == std::endian::little, "RGBA8 words are stored as bytes R, G, B, A");
-  constexpr size_t kWidth = sizeof(f32xWide) / sizeof(float);
+  constexpr size_t kWidth = laneCount<f32xWide>;
   const f32xWide zero = splatAs<f32xWide>(0.0f), one = splatAs<f32xWide>(1.0f);
   for (size_t lane = 0; lane < interp::kLanes; lane += kWidth) {
     u32xWide pixels{};
