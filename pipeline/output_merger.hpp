@@ -83,7 +83,7 @@ class OutputMerger {
   }
   pass &= (i32x4{1, 2, 4, 8} & int32_t(mask)) != 0;
   const uint32_t passed = laneBits(pass);
-  if (passed && state_.depth.writeMask) {  // rewrite both rows: the lanes that failed keep their value
+  if (state_.depth.writeMask) {  // rewrite both rows, failed lanes with their value: no branch on `passed`
     storeF32x4(lanes, pass ? z : stored);
     std::memcpy(row0, lanes, 8);
     std::memcpy(row1, lanes + 2, 8);

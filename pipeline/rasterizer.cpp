@@ -68,7 +68,7 @@ int64_t floorDivide(int64_t a, int64_t b, double inverse) {
 }  // namespace
 
 void Rasterizer::rasterizeTriangle(const SetupTriangle& t, int32_t x0, int32_t y0, int32_t x1, int32_t y1,
-                                   std::vector<Quad>& out) const {
+                                   QuadList& out) const {
   // x0..x1, y0..y1: the pixels of the triangle's box inside this tile. Quads start even.
   const int64_t half = kSubPixelScale / 2;
   int32_t qx0 = x0 & ~1, qy0 = y0 & ~1;
@@ -123,7 +123,7 @@ void Rasterizer::rasterizeTriangle(const SetupTriangle& t, int32_t x0, int32_t y
   out.resize(kept);
 }
 
-void Rasterizer::rasterizeTile(uint32_t tile, std::vector<Quad>& out) const {
+void Rasterizer::rasterizeTile(uint32_t tile, QuadList& out) const {
   int32_t tileX0 = int32_t(tile % tilesX_) * kTileSize, tileY0 = int32_t(tile / tilesX_) * kTileSize;
   int32_t tileX1 = std::min(tileX0 + kTileSize, int32_t(width_)) - 1;
   int32_t tileY1 = std::min(tileY0 + kTileSize, int32_t(height_)) - 1;
@@ -135,7 +135,7 @@ void Rasterizer::rasterizeTile(uint32_t tile, std::vector<Quad>& out) const {
     }
 }
 
-void Rasterizer::rasterizeAll(std::vector<Quad>& out) const {
+void Rasterizer::rasterizeAll(QuadList& out) const {
   for (uint32_t tile = 0; tile < tileCount(); ++tile) rasterizeTile(tile, out);
 }
 

@@ -3,7 +3,9 @@
 // so they can run on any number of threads with identical results.
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "pipeline/triangle_setup.hpp"
@@ -11,12 +13,35 @@
 namespace pipette::pipeline {
 
 // A 2x2 quad at (x, y), both even; coverage bit i is lane i (0 1 / 2 3, lanes 2, 3 at y + 1).
-// Lanes not covered are helper lanes when the quad is shaded.
+// Lanes not covered are helper lanes when the quad is shaded. Trivial, so a QuadList can grow
+// without writing anything.
 struct Quad {
-  int32_t x = 0, y = 0;
-  const SetupTriangle* triangle = nullptr;  // in a span given to binTriangles/binChunk
-  uint8_t coverage = 0;
+  int32_t x, y;
+  const SetupTriangle* triangle;  // in a span given to binTriangles/binChunk
+  uint8_t coverage;
 };
+
+// An allocator whose value-initialization leaves trivial elements as they are: resize()
+// only reserves room, which the rasterizer then fills.
+template <class T>
+struct UninitializedAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UninitializedAllocator<U>;
+  };
+  UninitializedAllocator() = default;
+  template <class U>
+  UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;  // default-initialization: nothing for a trivial U
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+using QuadList = std::vector<Quad, UninitializedAllocator<Quad>>;
 
 class Rasterizer {
  public:
@@ -39,13 +64,13 @@ class Rasterizer {
   void binChunk(unsigned chunk, std::span<const SetupTriangle> triangles);
   // Appends the quads of tile `tile` to `out`: triangle by triangle in binning order, then
   // quad rows bottom to top, left to right. The binned triangles must still be in place.
-  void rasterizeTile(uint32_t tile, std::vector<Quad>& out) const;
+  void rasterizeTile(uint32_t tile, QuadList& out) const;
   // Every tile in order (single thread): tile rows bottom to top, tiles left to right.
-  void rasterizeAll(std::vector<Quad>& out) const;
+  void rasterizeAll(QuadList& out) const;
 
  private:
   void rasterizeTriangle(const SetupTriangle& t, int32_t x0, int32_t y0, int32_t x1, int32_t y1,
-                         std::vector<Quad>& out) const;
+                         QuadList& out) const;
 
   uint32_t width_, height_, tilesX_, tilesY_;
   unsigned chunks_ = 0;

@@ -42,7 +42,7 @@ struct alignas(64) SetupChunk {
 // worker reads its stage pointer from (false sharing cost more than a second thread gained).
 struct alignas(64) TileWorker {
   std::unique_ptr<FragmentStage> stage;
-  std::vector<Quad> quads;
+  QuadList quads;
   DrawStats stats;
   uint32_t failedTile = ~0u;
   std::string error;
@@ -324,10 +324,20 @@ bool shadeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger, c
       if (plain[target]) {
         const uint32_t* pixels = w.packed[target].data() + s * kQuadLanes;
         ColorTarget& ct = c.framebuffer.colorTarget(target);
-        if (live == 0xFu) {  // a whole quad: two rows of two adjacent pixels
-          std::memcpy(ct.rgba8At(q.x, q.y), pixels, 8);
-          std::memcpy(ct.rgba8At(q.x, q.y + 1), pixels + 2, 8);
-        } else {
+        if (uint32_t(q.x) + 1 < ct.width() && uint32_t(q.y) + 1 < ct.height()) {
+          // Two rows of two adjacent pixels, the live lanes blended over what is there: no
+          // branch on the coverage, which edge quads would mispredict.
+          uint8_t* row0 = ct.rgba8At(q.x, q.y);
+          uint8_t* row1 = ct.rgba8At(q.x, q.y + 1);
+          u32x4 old, fresh;
+          std::memcpy(&old, row0, 8);
+          std::memcpy(reinterpret_cast<uint32_t*>(&old) + 2, row1, 8);
+          std::memcpy(&fresh, pixels, sizeof fresh);
+          const i32x4 keep = (i32x4{1, 2, 4, 8} & int32_t(live)) != 0;
+          const u32x4 merged = keep ? fresh : old;
+          std::memcpy(row0, &merged, 8);
+          std::memcpy(row1, reinterpret_cast<const uint32_t*>(&merged) + 2, 8);
+        } else {  // the quad hangs over the top or right edge
           for (uint32_t l = 0; l < kQuadLanes; ++l)
             if ((live >> l) & 1u) std::memcpy(ct.rgba8At(quadLaneX(q.x, l), quadLaneY(q.y, l)), pixels + l, 4);
         }

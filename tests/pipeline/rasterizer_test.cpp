@@ -20,7 +20,7 @@ const ScissorRect kBigScissor{0, 0, 1023, 1023};
 std::map<std::pair<int, int>, int> coverageOf(const std::vector<SetupTriangle>& tris, uint32_t w = 1024, uint32_t h = 1024) {
   Rasterizer r(w, h);
   r.binTriangles(tris);
-  std::vector<Quad> quads;
+  QuadList quads;
   r.rasterizeAll(quads);
   std::map<std::pair<int, int>, int> count;
   for (const Quad& q : quads)
@@ -159,7 +159,7 @@ TEST(Rasterizer, QuadLayoutAndCoverageMask) {
   Rasterizer r(16, 16);
   auto tris = one({wv(3.2f, 5.2f), wv(3.8f, 5.2f), wv(3.5f, 5.8f)});
   r.binTriangles(tris);
-  std::vector<Quad> quads;
+  QuadList quads;
   r.rasterizeAll(quads);
   ASSERT_EQ(quads.size(), 1u);
   EXPECT_EQ(quads[0].x, 2);
