@@ -18,20 +18,37 @@ ColorTarget::ColorTarget(uint32_t width, uint32_t height, ColorFormat format)
     floats_.assign(n, 0.0f);
 }
 
-void ColorTarget::clear(const glm::vec4& color) {
+void ColorTarget::clearRect(const glm::vec4& color, uint32_t x0, uint32_t y0, uint32_t x1, uint32_t y1) {
+  resolve();  // an older recorded clear first: this one covers only the rectangle
+  fillRect(color, x0, y0, x1, y1);
+}
+
+void ColorTarget::fillRect(const glm::vec4& color, uint32_t x0, uint32_t y0, uint32_t x1, uint32_t y1) const {
   if (isUnorm()) {
     const uint8_t c[4] = {toUnorm8(color.r), toUnorm8(color.g), toUnorm8(color.b), toUnorm8(color.a)};
     uint32_t pixel;  // the four bytes as one word: the loop becomes wide stores
     std::memcpy(&pixel, c, 4);
-    uint8_t* out = bytes_.data();
-    for (size_t i = 0; i < bytes_.size(); i += 4) std::memcpy(out + i, &pixel, 4);
+    for (uint32_t y = y0; y <= y1; ++y) {
+      uint8_t* out = bytes_.data() + index(x0, y);
+      for (uint32_t x = x0; x <= x1; ++x, out += 4) std::memcpy(out, &pixel, 4);
+    }
   } else {
-    for (size_t i = 0; i < floats_.size(); i += 4)
-      for (int c = 0; c < 4; ++c) floats_[i + c] = color[c];
+    for (uint32_t y = y0; y <= y1; ++y) {
+      float* out = floats_.data() + index(x0, y);
+      for (uint32_t x = x0; x <= x1; ++x, out += 4)
+        for (int c = 0; c < 4; ++c) out[c] = color[c];
+    }
   }
 }
 
+void ColorTarget::resolvePending() const {
+  const glm::vec4 color = *pendingClear_;
+  pendingClear_.reset();
+  if (width_ && height_) fillRect(color, 0, 0, width_ - 1, height_ - 1);
+}
+
 glm::vec4 ColorTarget::loadPixel(uint32_t x, uint32_t y) const {
+  resolve();
   size_t i = index(x, y);
   if (isUnorm())
     return glm::vec4(bytes_[i], bytes_[i + 1], bytes_[i + 2], bytes_[i + 3]) / 255.0f;
@@ -39,6 +56,7 @@ glm::vec4 ColorTarget::loadPixel(uint32_t x, uint32_t y) const {
 }
 
 std::vector<uint8_t> ColorTarget::readRgba8() const {
+  resolve();
   if (isUnorm()) return bytes_;
   std::vector<uint8_t> out(floats_.size());
   std::transform(floats_.begin(), floats_.end(), out.begin(), toUnorm8);
@@ -48,7 +66,10 @@ std::vector<uint8_t> ColorTarget::readRgba8() const {
 DepthBuffer::DepthBuffer(uint32_t width, uint32_t height)
     : width_(width), height_(height), depth_(size_t(width) * height, 1.0f) {}
 
-void DepthBuffer::clear(float depth) { std::fill(depth_.begin(), depth_.end(), std::clamp(depth, 0.0f, 1.0f)); }
+void DepthBuffer::clearRect(float depth, uint32_t x0, uint32_t y0, uint32_t x1, uint32_t y1) {
+  resolve();
+  for (uint32_t y = y0; y <= y1; ++y) std::fill_n(depth_.data() + size_t(y) * width_ + x0, x1 - x0 + 1, depth);
+}
 
 Framebuffer::Framebuffer(const FramebufferDesc& desc) : width_(desc.width), height_(desc.height) {
   for (ColorFormat f : desc.colorFormats) colors_.emplace_back(width_, height_, f);

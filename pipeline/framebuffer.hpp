@@ -1,10 +1,17 @@
 // The render targets of a draw: one or more colour targets (RGBA8 unorm or RGBA32F) and an
 // optional float depth buffer, all the same size, stored bottom row first (GL window
 // coordinates: pixel (0,0) is the bottom-left). Clears and read-back; no blending here.
+//
+// A clear is deferred: it is recorded, and carried out by the first access to the storage.
+// The renderer takes a recorded clear instead (takePendingClear) and carries it out tile by
+// tile on its worker threads, just before each tile is shaded, so the 8 MB of a 1024x1024
+// frame are written once, in cache, in parallel, rather than in a serial pass first.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include <glm/vec4.hpp>
@@ -32,12 +39,17 @@ class ColorTarget {
   ColorFormat format() const { return format_; }
   bool isUnorm() const { return format_ == ColorFormat::Rgba8Unorm; }
 
-  // Every pixel to `color` (converted as by storePixel).
-  void clear(const glm::vec4& color);
+  // Every pixel to `color` (converted as by storePixel), deferred (see above).
+  void clear(const glm::vec4& color) { pendingClear_ = color; }
+  // The recorded clear, now the caller's to carry out over every pixel (clearRect), if any.
+  std::optional<glm::vec4> takePendingClear() { return std::exchange(pendingClear_, std::nullopt); }
+  // Pixels x0..x1, y0..y1 (inclusive) to `color`, now.
+  void clearRect(const glm::vec4& color, uint32_t x0, uint32_t y0, uint32_t x1, uint32_t y1);
   // The stored value as floats: unorm bytes become b/255.
   glm::vec4 loadPixel(uint32_t x, uint32_t y) const;
   // Stores `color`; RGBA8 clamps to [0,1] and rounds to nearest (toUnorm8).
   void storePixel(uint32_t x, uint32_t y, const glm::vec4& color) {
+    resolve();
     size_t i = index(x, y);
     if (isUnorm()) {
       for (int c = 0; c < 4; ++c) bytes_[i + c] = toUnorm8(color[c]);
@@ -47,20 +59,37 @@ class ColorTarget {
   }
 
   // RGBA8 targets: the 4 bytes of pixel (x, y), for the renderer's plain-store fast path.
-  uint8_t* rgba8At(uint32_t x, uint32_t y) { return bytes_.data() + index(x, y); }
+  uint8_t* rgba8At(uint32_t x, uint32_t y) {
+    resolve();
+    return bytes_.data() + index(x, y);
+  }
 
   // Raw storage, bottom row first, 4 channels a pixel. Only the one matching format() is filled.
-  std::span<const uint8_t> bytes() const { return bytes_; }
-  std::span<const float> floats() const { return floats_; }
+  std::span<const uint8_t> bytes() const {
+    resolve();
+    return bytes_;
+  }
+  std::span<const float> floats() const {
+    resolve();
+    return floats_;
+  }
   // The whole target as RGBA8 bytes (floats are converted), bottom row first.
   std::vector<uint8_t> readRgba8() const;
 
  private:
   size_t index(uint32_t x, uint32_t y) const { return (size_t(y) * width_ + x) * 4; }
+  // Carries out a recorded clear before the storage is touched. Const: reading a cleared
+  // target is a read, even when the clear happens then.
+  void resolve() const {
+    if (pendingClear_) resolvePending();
+  }
+  void resolvePending() const;
+  void fillRect(const glm::vec4& color, uint32_t x0, uint32_t y0, uint32_t x1, uint32_t y1) const;
   uint32_t width_, height_;
   ColorFormat format_;
-  std::vector<uint8_t> bytes_;
-  std::vector<float> floats_;
+  mutable std::vector<uint8_t> bytes_;
+  mutable std::vector<float> floats_;
+  mutable std::optional<glm::vec4> pendingClear_;
 };
 
 // A float depth buffer. Values are window z in [0,1] (GL clamps on write).
@@ -69,15 +98,37 @@ class DepthBuffer {
   DepthBuffer(uint32_t width, uint32_t height);
   uint32_t width() const { return width_; }
   uint32_t height() const { return height_; }
-  void clear(float depth);
-  float load(uint32_t x, uint32_t y) const { return depth_[size_t(y) * width_ + x]; }
-  void store(uint32_t x, uint32_t y, float depth) { depth_[size_t(y) * width_ + x] = depth; }
-  float* row(uint32_t y) { return depth_.data() + size_t(y) * width_; }
-  std::span<const float> values() const { return depth_; }
+  // Every value to `depth` clamped to [0, 1], deferred (see above).
+  void clear(float depth) { pendingClear_ = std::clamp(depth, 0.0f, 1.0f); }
+  std::optional<float> takePendingClear() { return std::exchange(pendingClear_, std::nullopt); }
+  void clearRect(float depth, uint32_t x0, uint32_t y0, uint32_t x1, uint32_t y1);
+  float load(uint32_t x, uint32_t y) const {
+    resolve();
+    return depth_[size_t(y) * width_ + x];
+  }
+  void store(uint32_t x, uint32_t y, float depth) {
+    resolve();
+    depth_[size_t(y) * width_ + x] = depth;
+  }
+  float* row(uint32_t y) {
+    resolve();
+    return depth_.data() + size_t(y) * width_;
+  }
+  std::span<const float> values() const {
+    resolve();
+    return depth_;
+  }
 
  private:
+  void resolve() const {
+    if (pendingClear_) {
+      std::fill(depth_.begin(), depth_.end(), *pendingClear_);
+      pendingClear_.reset();
+    }
+  }
   uint32_t width_, height_;
-  std::vector<float> depth_;
+  mutable std::vector<float> depth_;
+  mutable std::optional<float> pendingClear_;
 };
 
 // What to allocate: size, one format per colour target, and whether there is depth.

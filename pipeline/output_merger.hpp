@@ -66,10 +66,7 @@ class OutputMerger {
   z = splat(1.0f) < z ? splat(1.0f) : z;
   float* row0 = buffer.row(uint32_t(y)) + x;
   float* row1 = buffer.row(uint32_t(y) + 1) + x;
-  float lanes[4];  // lanes 0, 1: row y; lanes 2, 3: row y + 1
-  std::memcpy(lanes, row0, 8);
-  std::memcpy(lanes + 2, row1, 8);
-  const f32x4 stored = loadF32x4(lanes);
+  const f32x4 stored = f32x4(loadQuadRows(row0, row1));  // lanes 0, 1: row y; lanes 2, 3: row y + 1
   i32x4 pass;
   switch (state_.depth.func) {
     case CompareFunc::Never: pass = i32x4{0, 0, 0, 0}; break;
@@ -84,9 +81,7 @@ class OutputMerger {
   pass &= (i32x4{1, 2, 4, 8} & int32_t(mask)) != 0;
   const uint32_t passed = laneBits(pass);
   if (state_.depth.writeMask) {  // rewrite both rows, failed lanes with their value: no branch on `passed`
-    storeF32x4(lanes, pass ? z : stored);
-    std::memcpy(row0, lanes, 8);
-    std::memcpy(row1, lanes + 2, 8);
+    storeQuadRows(row0, row1, u32x4(pass ? z : stored));
   }
   return passed;
 }

@@ -21,6 +21,25 @@ inline f32x4 loadF32x4(const float* p) {
 }
 inline void storeF32x4(float* p, f32x4 v) { std::memcpy(p, &v, sizeof v); }
 
+using u64x2 = uint64_t __attribute__((vector_size(16)));
+
+// A quad's four 32-bit values in memory, two adjacent ones in each of two rows, as lanes
+// 0 1 / 2 3, and back. Built from two 64-bit halves in registers: assembling them in a
+// stack temporary would make the 16-byte load wait for the two 8-byte stores (a failed
+// store-to-load forward costs more than the rest of the quad's depth test).
+inline u32x4 loadQuadRows(const void* row0, const void* row1) {
+  uint64_t a, b;
+  std::memcpy(&a, row0, 8);
+  std::memcpy(&b, row1, 8);
+  return u32x4(u64x2{a, b});  // a vector cast is a bit cast
+}
+inline void storeQuadRows(void* row0, void* row1, u32x4 v) {
+  const u64x2 halves = u64x2(v);
+  const uint64_t a = halves[0], b = halves[1];
+  std::memcpy(row0, &a, 8);
+  std::memcpy(row1, &b, 8);
+}
+
 // Lane offsets of a quad's pixels from its origin: lane 0 (0,0), 1 (1,0), 2 (0,1), 3 (1,1).
 inline constexpr f32x4 kQuadLaneOffsetX = {0.0f, 1.0f, 0.0f, 1.0f};
 inline constexpr f32x4 kQuadLaneOffsetY = {0.0f, 0.0f, 1.0f, 1.0f};

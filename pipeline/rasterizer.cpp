@@ -124,9 +124,9 @@ void Rasterizer::rasterizeTriangle(const SetupTriangle& t, int32_t x0, int32_t y
 }
 
 void Rasterizer::rasterizeTile(uint32_t tile, QuadList& out) const {
-  int32_t tileX0 = int32_t(tile % tilesX_) * kTileSize, tileY0 = int32_t(tile / tilesX_) * kTileSize;
-  int32_t tileX1 = std::min(tileX0 + kTileSize, int32_t(width_)) - 1;
-  int32_t tileY1 = std::min(tileY0 + kTileSize, int32_t(height_)) - 1;
+  uint32_t rx0, ry0, rx1, ry1;
+  tileRect(tile, rx0, ry0, rx1, ry1);
+  const int32_t tileX0 = int32_t(rx0), tileY0 = int32_t(ry0), tileX1 = int32_t(rx1), tileY1 = int32_t(ry1);
   for (unsigned chunk = 0; chunk < chunks_; ++chunk)
     for (const SetupTriangle* t : bins_[size_t(chunk) * tileCount() + tile]) {
       int32_t x0 = std::max(t->minX, tileX0), y0 = std::max(t->minY, tileY0);

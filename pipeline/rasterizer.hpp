@@ -2,6 +2,7 @@
 // submission order and emits 2x2 quads with a 4-bit coverage mask. Tiles own disjoint pixels,
 // so they can run on any number of threads with identical results.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -54,6 +55,14 @@ class Rasterizer {
   uint32_t tilesX() const { return tilesX_; }
   uint32_t tilesY() const { return tilesY_; }
   uint32_t tileCount() const { return tilesX_ * tilesY_; }
+
+  // The pixels of tile `tile`, inclusive.
+  void tileRect(uint32_t tile, uint32_t& x0, uint32_t& y0, uint32_t& x1, uint32_t& y1) const {
+    x0 = tile % tilesX_ * uint32_t(kTileSize);
+    y0 = tile / tilesX_ * uint32_t(kTileSize);
+    x1 = std::min(x0 + uint32_t(kTileSize), width_) - 1;
+    y1 = std::min(y0 + uint32_t(kTileSize), height_) - 1;
+  }
 
   // Records, for every tile, the triangles whose bounding box touches it, in order.
   void binTriangles(std::span<const SetupTriangle> triangles);

@@ -72,6 +72,7 @@ struct Renderer::Scratch {
   std::vector<uint32_t> chunkBases;
   std::optional<Rasterizer> rasterizer;
   std::vector<TileWorker> tileWorkers;
+  std::vector<uint8_t> tileCleared;  // shadeFragments: which tiles' deferred clears are done
   const interp::Module* fragmentModule = nullptr;  // whose tileWorkers' stages are
 };
 
@@ -252,6 +253,30 @@ interp::RunResult shadeVertices(const DrawCall& call, uint32_t shadeCount, uint3
   return {};
 }
 
+// Clears recorded on the framebuffer before the draw (Framebuffer defers them), carried out
+// tile by tile by whichever worker shades the tile, just before it does.
+struct TileClears {
+  std::array<std::optional<glm::vec4>, kMaxColorTargets> color;
+  std::optional<float> depth;
+  bool any = false;
+
+  void take(Framebuffer& fb) {
+    for (uint32_t t = 0; t < fb.colorTargetCount() && t < kMaxColorTargets; ++t) {
+      color[t] = fb.colorTarget(t).takePendingClear();
+      any |= color[t].has_value();
+    }
+    if (fb.hasDepth()) depth = fb.depthBuffer().takePendingClear();
+    any |= depth.has_value();
+  }
+  void apply(Framebuffer& fb, const Rasterizer& r, uint32_t tile) const {
+    uint32_t x0, y0, x1, y1;
+    r.tileRect(tile, x0, y0, x1, y1);
+    for (uint32_t t = 0; t < fb.colorTargetCount() && t < kMaxColorTargets; ++t)
+      if (color[t]) fb.colorTarget(t).clearRect(*color[t], x0, y0, x1, y1);
+    if (depth) fb.depthBuffer().clearRect(*depth, x0, y0, x1, y1);
+  }
+};
+
 struct FragmentContext {
   const DrawCall& call;
   const Rasterizer& rasterizer;
@@ -260,6 +285,8 @@ struct FragmentContext {
   Framebuffer& framebuffer;
   bool earlyDepth;
   std::vector<uint32_t>* overdraw;
+  const TileClears& clears;
+  std::vector<uint8_t>& tileCleared;  // per tile: its clears are done
 };
 
 // RGBA8 pixels of every lane of a float vec4 output stored [component][lane], as
@@ -329,14 +356,10 @@ bool shadeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger, c
           // branch on the coverage, which edge quads would mispredict.
           uint8_t* row0 = ct.rgba8At(q.x, q.y);
           uint8_t* row1 = ct.rgba8At(q.x, q.y + 1);
-          u32x4 old, fresh;
-          std::memcpy(&old, row0, 8);
-          std::memcpy(reinterpret_cast<uint32_t*>(&old) + 2, row1, 8);
+          u32x4 fresh;
           std::memcpy(&fresh, pixels, sizeof fresh);
           const i32x4 keep = (i32x4{1, 2, 4, 8} & int32_t(live)) != 0;
-          const u32x4 merged = keep ? fresh : old;
-          std::memcpy(row0, &merged, 8);
-          std::memcpy(row1, reinterpret_cast<const uint32_t*>(&merged) + 2, 8);
+          storeQuadRows(row0, row1, keep ? fresh : loadQuadRows(row0, row1));
         } else {  // the quad hangs over the top or right edge
           for (uint32_t l = 0; l < kQuadLanes; ++l)
             if ((live >> l) & 1u) std::memcpy(ct.rgba8At(quadLaneX(q.x, l), quadLaneY(q.y, l)), pixels + l, 4);
@@ -352,6 +375,10 @@ bool shadeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger, c
 }
 
 void shadeTile(const FragmentContext& c, TileWorker& w, uint32_t tile) {
+  if (c.clears.any) {
+    c.clears.apply(c.framebuffer, c.rasterizer, tile);
+    c.tileCleared[tile] = 1;
+  }
   w.quads.clear();
   c.rasterizer.rasterizeTile(tile, w.quads);
   OutputMerger merger(c.call.state, c.framebuffer);
@@ -381,8 +408,12 @@ void shadeFragments(const FragmentInputs& in, DrawResult& result) {
   const DrawCall& call = in.call;
   const Rasterizer& rasterizer = *in.scratch.rasterizer;  // binned by setupAndBin
   const interp::Module& fs = *in.program.fragment;
+  TileClears clears;
+  clears.take(in.framebuffer);
+  in.scratch.tileCleared.assign(rasterizer.tileCount(), 0);  // keeps its capacity
   FragmentContext fc{call, rasterizer, in.scratch.records, in.layout.clip.stride(), in.framebuffer,
-                     call.state.depth.testEnable && !fs.writesFragDepth && !fs.usesDiscard, in.overdraw};
+                     call.state.depth.testEnable && !fs.writesFragDepth && !fs.usesDiscard, in.overdraw,
+                     clears, in.scratch.tileCleared};
   const unsigned workers = std::min<unsigned>(in.threads, std::max(1u, rasterizer.tileCount()));
   Renderer::Scratch& s = in.scratch;
   if (s.fragmentModule != in.program.fragment.get()) {  // another shader: new stages
@@ -425,6 +456,10 @@ void shadeFragments(const FragmentInputs& in, DrawResult& result) {
   if (workers > 1 && s.pool) s.pool->run(workers, work);
   else
     for (unsigned k = 0; k < workers; ++k) work(k);
+  // A failure stops the workers early: the tiles they did not reach still get their clears.
+  if (clears.any)
+    for (uint32_t tile = 0; tile < rasterizer.tileCount(); ++tile)
+      if (!in.scratch.tileCleared[tile]) clears.apply(in.framebuffer, rasterizer, tile);
   // Report the failure of the lowest tile, so the message does not depend on thread timing.
   const TileWorker* first = nullptr;
   for (unsigned k = 0; k < workers; ++k) {

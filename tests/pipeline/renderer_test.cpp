@@ -11,6 +11,7 @@
 #include "frontend/uniform_data.hpp"
 #include "pipeline/image_io.hpp"
 #include "pipeline/mesh.hpp"
+#include "pipeline/rasterizer.hpp"
 #include "pipeline/renderer.hpp"
 #include "tests/pipeline/test_program.hpp"
 
@@ -314,6 +315,51 @@ void main() {
   DrawResult r = renderer.draw(call, fb);
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.error.rfind("test.frag:6", 0), 0u) << r.error;
+}
+
+TEST(Renderer, DeferredClearReachesEveryTileEvenWhenTheDrawFails) {
+  // The clear is carried out per tile by the fragment workers. A shader that runs away in the
+  // first tile stops them there: the tiles they never reached must still be cleared.
+  ShaderProgram p = makeProgram(kFlatVs, R"(#version 330 core
+in vec3 vColor;
+out vec4 fragColor;
+void main() {
+  float x = 0.0;
+  while (vColor.r < 2.0) { x += 1.0; }
+  fragColor = vec4(x);
+}
+)");
+  ASSERT_TRUE(p.vertex);
+  const uint32_t size = 3 * Rasterizer::kTileSize;
+  Framebuffer fb({size, size, {ColorFormat::Rgba8Unorm}, true});
+  fb.clearColor(glm::vec4(0.2f, 0.4f, 0.6f, 1.0f));
+  fb.clearDepth(0.75f);
+  Renderer renderer;
+  renderer.setInstructionBudget(1000);
+  DrawCall call = quadDraw(p, 0.0f, {0.5f, 0.5f, 0.5f});
+  call.state.viewport = {0, 0, 8, 8};  // a small square in the first tile only
+  call.state.depth.testEnable = true;
+  EXPECT_FALSE(renderer.draw(call, fb).ok);
+  const ColorTarget& color = fb.colorTarget(0);
+  for (uint32_t y : {0u, size / 2, size - 1})
+    for (uint32_t x : {size / 2, size - 1}) {
+      const glm::vec4 c = color.loadPixel(x, y);
+      EXPECT_NEAR(c.r, 0.2f, 0.5f / 255) << x << "," << y;
+      EXPECT_NEAR(c.b, 0.6f, 0.5f / 255) << x << "," << y;
+      EXPECT_FLOAT_EQ(fb.depthBuffer().load(x, y), 0.75f) << x << "," << y;
+    }
+}
+
+TEST(Renderer, ClearAfterAnotherClearOnlyKeepsTheLast) {
+  // Recorded clears replace each other; a partial clear carries out the recorded one first.
+  Framebuffer fb({4, 4, {ColorFormat::Rgba8Unorm}, true});
+  fb.clearColor(glm::vec4(1.0f, 0.0f, 0.0f, 1.0f));
+  fb.clearColor(glm::vec4(0.0f, 1.0f, 0.0f, 1.0f));
+  fb.colorTarget(0).clearRect(glm::vec4(0.0f, 0.0f, 1.0f, 1.0f), 0, 0, 1, 1);
+  EXPECT_EQ(fb.colorTarget(0).loadPixel(0, 0), glm::vec4(0, 0, 1, 1));
+  EXPECT_EQ(fb.colorTarget(0).loadPixel(3, 3), glm::vec4(0, 1, 0, 1));
+  fb.clearDepth(2.0f);  // clamped to 1
+  EXPECT_EQ(fb.depthBuffer().values()[5], 1.0f);
 }
 
 }  // namespace
