@@ -14,7 +14,7 @@ namespace pipette::interp {
 
 namespace {
 
-void broadcast(std::vector<uint32_t>& regs, const Module::Init& init) {
+void broadcast(CacheLineVector<uint32_t>& regs, const Module::Init& init) {
   uint32_t* __restrict d = regs.data() + init.reg;
   const uint32_t* __restrict words = init.words.data();
   const size_t n = init.words.size();

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "interpreter/cache_line_vector.hpp"
 #include "interpreter/lanes.hpp"
 #include "interpreter/module.hpp"
 
@@ -22,7 +23,7 @@ struct RunResult {
   uint32_t sourceLine = 0;  // Module::lines index where it stopped
 };
 
-class Batch {
+class alignas(kCacheLine) Batch {  // aligned: see CacheLineVector
  public:
   explicit Batch(std::shared_ptr<const Module> module);
   ~Batch();
@@ -68,9 +69,11 @@ class Batch {
  private:
   friend class ExecState;
   std::shared_ptr<const Module> module_;
-  std::vector<uint32_t> regs_;
-  std::vector<const SampledImage*> images_;
-  std::vector<LaneMask> waiting_;  // the executor's per-block lane masks
+  // Written all the time by the batch's thread: whole cache lines of their own, so batches on
+  // other threads never write the same lines.
+  CacheLineVector<uint32_t> regs_;
+  CacheLineVector<const SampledImage*> images_;
+  CacheLineVector<LaneMask> waiting_;  // the executor's per-block lane masks
   LaneMask helpers_ = 0;
   LaneMask discarded_ = 0;
   uint64_t budget_ = 1'000'000;

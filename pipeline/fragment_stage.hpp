@@ -39,7 +39,9 @@ struct QuadBatch {
   f32x4 depth(uint32_t slot) const { return loadF32x4(z.data() + slot * kQuadLanes); }
 };
 
-class FragmentStage {
+// Aligned to cache lines, like the state it owns: each worker thread writes its own stage all
+// the time (see interp::CacheLineVector).
+class alignas(interp::kCacheLine) FragmentStage {
  public:
   FragmentStage(std::shared_ptr<const interp::Module> module, const VertexOutputLayout& vertexLayout,
                 const frontend::LinkResult& link, const RasterState& raster);
@@ -101,8 +103,9 @@ class FragmentStage {
   std::shared_ptr<const interp::Module> module_;
   interp::Batch batch_;
   std::vector<Varying> varyings_;
-  std::vector<float> coefficients_;  // computeCoefficients(): 3 floats per varying component
-  std::vector<uint8_t> constant_;     // per varying: flat or unfed, so {value, 0, 0}
+  // Rewritten per triangle, by this stage's thread only: lines of their own (see CacheLineVector).
+  interp::CacheLineVector<float> coefficients_;  // computeCoefficients(): 3 floats per varying component
+  interp::CacheLineVector<uint8_t> constant_;     // per varying: flat or unfed, so {value, 0, 0}
   const SetupTriangle* coefficientsOf_ = nullptr;
   bool twoSided_ = false;
   const interp::InterfaceVariable* fragCoord_ = nullptr;

@@ -57,7 +57,7 @@ glm::vec4 ColorTarget::loadPixel(uint32_t x, uint32_t y) const {
 
 std::vector<uint8_t> ColorTarget::readRgba8() const {
   resolve();
-  if (isUnorm()) return bytes_;
+  if (isUnorm()) return std::vector<uint8_t>(bytes_.begin(), bytes_.end());
   std::vector<uint8_t> out(floats_.size());
   std::transform(floats_.begin(), floats_.end(), out.begin(), toUnorm8);
   return out;

@@ -16,6 +16,8 @@
 
 #include <glm/vec4.hpp>
 
+#include "interpreter/cache_line_vector.hpp"
+
 namespace pipette::pipeline {
 
 enum class ColorFormat : uint8_t { Rgba8Unorm, Rgba32Float };
@@ -87,8 +89,11 @@ class ColorTarget {
   void fillRect(const glm::vec4& color, uint32_t x0, uint32_t y0, uint32_t x1, uint32_t y1) const;
   uint32_t width_, height_;
   ColorFormat format_;
-  mutable std::vector<uint8_t> bytes_;
-  mutable std::vector<float> floats_;
+  // Aligned to cache lines: with rows a multiple of 64 bytes long (16 RGBA8 pixels), each
+  // tile's rows then start on a line of their own, and workers shading neighbouring tiles
+  // never write the same line (16-byte heap alignment made every tile edge a shared line).
+  mutable interp::CacheLineVector<uint8_t> bytes_;
+  mutable interp::CacheLineVector<float> floats_;
   mutable std::optional<glm::vec4> pendingClear_;
 };
 
@@ -127,7 +132,7 @@ class DepthBuffer {
     }
   }
   uint32_t width_, height_;
-  mutable std::vector<float> depth_;
+  mutable interp::CacheLineVector<float> depth_;  // aligned: see ColorTarget::bytes_
   mutable std::optional<float> pendingClear_;
 };
 

@@ -72,7 +72,9 @@ struct Renderer::Scratch {
   std::vector<uint32_t> chunkBases;
   std::optional<Rasterizer> rasterizer;
   std::vector<TileWorker> tileWorkers;
-  std::vector<uint8_t> tileCleared;  // shadeFragments: which tiles' deferred clears are done
+  // shadeFragments: per tile, whether a worker has taken it (and so done its deferred clears).
+  std::unique_ptr<std::atomic<uint8_t>[]> tileTaken;
+  size_t tileTakenSize = 0;
   const interp::Module* fragmentModule = nullptr;  // whose tileWorkers' stages are
 };
 
@@ -286,7 +288,6 @@ struct FragmentContext {
   bool earlyDepth;
   std::vector<uint32_t>* overdraw;
   const TileClears& clears;
-  std::vector<uint8_t>& tileCleared;  // per tile: its clears are done
 };
 
 // RGBA8 pixels of every lane of a float vec4 output stored [component][lane], as
@@ -375,10 +376,7 @@ bool shadeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger, c
 }
 
 void shadeTile(const FragmentContext& c, TileWorker& w, uint32_t tile) {
-  if (c.clears.any) {
-    c.clears.apply(c.framebuffer, c.rasterizer, tile);
-    c.tileCleared[tile] = 1;
-  }
+  if (c.clears.any) c.clears.apply(c.framebuffer, c.rasterizer, tile);
   w.quads.clear();
   c.rasterizer.rasterizeTile(tile, w.quads);
   OutputMerger merger(c.call.state, c.framebuffer);
@@ -410,10 +408,9 @@ void shadeFragments(const FragmentInputs& in, DrawResult& result) {
   const interp::Module& fs = *in.program.fragment;
   TileClears clears;
   clears.take(in.framebuffer);
-  in.scratch.tileCleared.assign(rasterizer.tileCount(), 0);  // keeps its capacity
   FragmentContext fc{call, rasterizer, in.scratch.records, in.layout.clip.stride(), in.framebuffer,
                      call.state.depth.testEnable && !fs.writesFragDepth && !fs.usesDiscard, in.overdraw,
-                     clears, in.scratch.tileCleared};
+                     clears};
   const unsigned workers = std::min<unsigned>(in.threads, std::max(1u, rasterizer.tileCount()));
   Renderer::Scratch& s = in.scratch;
   if (s.fragmentModule != in.program.fragment.get()) {  // another shader: new stages
@@ -441,25 +438,39 @@ void shadeFragments(const FragmentInputs& in, DrawResult& result) {
     }
   }
   std::vector<TileWorker>& tileWorkers = s.tileWorkers;
-  std::atomic<uint32_t> nextTile{0};
+  // Tile t is worker (t mod workers)'s, the same every frame: its framebuffer lines are then
+  // still in the cache of the core that wrote them last frame. Moving them between cores
+  // each frame, as handing out tiles first come first served did, cost a third of the
+  // second thread's gain. A worker that finishes its own tiles takes others' from the back
+  // of the list, so uneven scenes stay balanced.
+  const uint32_t tiles = rasterizer.tileCount();
+  if (s.tileTakenSize < tiles) {
+    s.tileTaken = std::make_unique<std::atomic<uint8_t>[]>(tiles);
+    s.tileTakenSize = tiles;
+  }
+  std::atomic<uint8_t>* taken = s.tileTaken.get();
+  for (uint32_t t = 0; t < tiles; ++t) taken[t].store(0, std::memory_order_relaxed);
   std::atomic<bool> failed{false};
   auto work = [&](unsigned k) {
     // One denormal-flush scope for all of this worker's batches (setting the mode per batch
     // stalls): the quad arithmetic around the shader runs flushed too, as on a GPU.
     interp::FlushDenormals flush;
     TileWorker& w = tileWorkers[k];
-    for (uint32_t tile; !failed && (tile = nextTile++) < rasterizer.tileCount();) {
+    auto shade = [&](uint32_t tile) {
+      if (taken[tile].exchange(1, std::memory_order_relaxed)) return;  // another worker has it
       shadeTile(fc, w, tile);
       if (w.failedTile != ~0u) failed = true;
-    }
+    };
+    for (uint32_t tile = k; tile < tiles && !failed; tile += workers) shade(tile);
+    for (uint32_t tile = tiles; tile-- > 0 && !failed;) shade(tile);
   };
   if (workers > 1 && s.pool) s.pool->run(workers, work);
   else
     for (unsigned k = 0; k < workers; ++k) work(k);
   // A failure stops the workers early: the tiles they did not reach still get their clears.
   if (clears.any)
-    for (uint32_t tile = 0; tile < rasterizer.tileCount(); ++tile)
-      if (!in.scratch.tileCleared[tile]) clears.apply(in.framebuffer, rasterizer, tile);
+    for (uint32_t tile = 0; tile < tiles; ++tile)
+      if (!taken[tile].load(std::memory_order_relaxed)) clears.apply(in.framebuffer, rasterizer, tile);
   // Report the failure of the lowest tile, so the message does not depend on thread timing.
   const TileWorker* first = nullptr;
   for (unsigned k = 0; k < workers; ++k) {

@@ -44,7 +44,7 @@ struct VertexOutputLayout {
   const VaryingSlot* findLocation(int32_t location) const;
 };
 
-class VertexStage {
+class alignas(interp::kCacheLine) VertexStage {  // one per worker thread: see FragmentStage
  public:
   explicit VertexStage(std::shared_ptr<const interp::Module> module);
 
