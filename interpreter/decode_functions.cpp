@@ -3,6 +3,7 @@
 // executor reconverge lanes by always running the lowest-numbered block any lane waits at.
 // Phis become copies on the CFG edges that feed them.
 #include <algorithm>
+#include <unordered_set>
 #include <functional>
 
 #include "interpreter/decode_internal.hpp"
@@ -147,6 +148,36 @@ void ModuleDecoder::decodeFunctions(std::span<const RawInstruction> body) {
     lowerFunction(functions[i], i);
   }
   if (!d_.failed()) checkRecursion();
+  if (!d_.failed())
+    for (const RawFunction& rf : functions)
+      if (rf.id == entryId_) skipResetsOfStoredVariables(rf);
+}
+
+// Outputs and locals are reset before every run (Module::perRunInit) so that nothing leaks
+// from one batch into the next. A variable that the entry block stores whole before anything
+// else touches it, and before any call (a callee could read a global), is overwritten for
+// every lane that runs anyway: its reset is dropped. vec4 fragColor = ...; as the first
+// thing a shader does is the common case.
+void ModuleDecoder::skipResetsOfStoredVariables(const RawFunction& entry) {
+  if (entry.blocks.empty()) return;
+  Module& m = d_.module();
+  std::unordered_set<uint32_t> touched;
+  for (const RawInstruction* ri : entry.blocks[0].instructions) {
+    if (ri->op == spv::OpFunctionCall || isTerminator(ri->op)) break;
+    if (ri->op == spv::OpStore && !touched.count(ri->operand(1))) {
+      const uint32_t var = ri->operand(1);
+      if (auto p = d_.staticPointer(var)) {
+        const uint32_t words = d_.type(d_.pointeeType(var)).words;
+        std::erase_if(m.perRunInit, [&](const Module::Init& init) {
+          return init.reg == *p && init.words.size() == words;
+        });
+      }
+    }
+    // Every word counts as an id it touches (a literal equal to a variable's id only makes
+    // this more careful); a function variable's declaration defines it without touching it.
+    if (ri->op == spv::OpVariable && ri->wordCount <= 4) continue;
+    for (uint32_t i = 1; i < ri->wordCount; ++i) touched.insert(ri->w[i]);
+  }
 }
 
 void ModuleDecoder::collectPhis(const RawFunction& rf) {

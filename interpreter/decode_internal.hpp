@@ -63,6 +63,7 @@ class ModuleDecoder {
   void declareFunction(const RawFunction& rf);
   std::vector<uint32_t> structuredOrder(const RawFunction& rf);
   void lowerFunction(const RawFunction& rf, uint32_t functionIndex);
+  void skipResetsOfStoredVariables(const RawFunction& entry);
   void collectPhis(const RawFunction& rf);
   void lowerInstruction(const RawInstruction& ri);
   void lowerTerminator(const RawBlock& block, const RawInstruction& ri);

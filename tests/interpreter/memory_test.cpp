@@ -134,6 +134,39 @@ TEST(Memory, StoreOfAValueUsedTwiceIsKept) {
   EXPECT_FLOAT_EQ(r.out[0][3], 1.0f);
 }
 
+// Whether the module resets the words at `reg` before every run.
+bool resetBeforeRun(const interp::Module& m, uint32_t reg) {
+  for (const interp::Module::Init& init : m.perRunInit)
+    if (init.reg == reg) return true;
+  return false;
+}
+
+TEST(Memory, OutputStoredFirstIsNotResetButOneReadFirstIs) {
+  // out0 is stored whole before anything reads it: resetting it first would be wasted.
+  auto stored = buildFragment("", R"(
+      OpStore %out0 %a
+      OpReturn)");
+  ASSERT_TRUE(stored);
+  EXPECT_FALSE(resetBeforeRun(*stored, stored->findOutput("out0")->memoryOffset));
+
+  // out0 += in0 reads it first: it must start every run at zero, or runs would accumulate.
+  auto accumulated = buildFragment("", R"(
+      %old = OpLoad %v4f %out0
+      %sum = OpFAdd %v4f %old %a
+      OpStore %out0 %sum
+      OpReturn)");
+  ASSERT_TRUE(accumulated);
+  EXPECT_TRUE(resetBeforeRun(*accumulated, accumulated->findOutput("out0")->memoryOffset));
+  interp::Batch batch(accumulated);
+  const interp::InterfaceVariable* in0 = accumulated->findInput("in0");
+  for (uint32_t c = 0; c < 4; ++c)
+    for (uint32_t l = 0; l < interp::kLanes; ++l) batch.floats(in0->memoryOffset)[c * interp::kLanes + l] = 1.0f;
+  for (int run = 0; run < 2; ++run) {
+    ASSERT_TRUE(batch.run(interp::kAllLanes).ok);
+    EXPECT_EQ(batch.floats(accumulated->findOutput("out0")->memoryOffset)[0], 1.0f) << run;
+  }
+}
+
 TEST(Memory, UniformBlockUnpackedFromOffsets) {
   // uniform Block { vec3 v; float s; mat2x3-like: float arr[2] with stride 16; }
   std::string decorated = fragmentModule(R"(
