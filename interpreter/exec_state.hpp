@@ -83,9 +83,17 @@ inline void writeLanes(ExecState& s, uint32_t dstOffset, uint32_t n, F&& f) {
   }
 }
 
+// n whole components (every lane) from src to dst: a fixed-size move per component, which
+// the compiler turns into a few vector loads and stores (all loads first, so it is safe
+// even if the ranges overlapped).
+inline void moveComponents(uint32_t* dst, const uint32_t* src, uint32_t n) {
+  for (uint32_t c = 0; c < n; ++c) std::memmove(dst + c * kLanes, src + c * kLanes, kLanes * sizeof(uint32_t));
+}
+
 // Copies n components of all lanes from src to dst, honouring divergence.
 inline void copyLanes(ExecState& s, uint32_t dst, uint32_t src, uint32_t n) {
   const uint32_t* a = s.regs + src;
+  if (!s.divergent) return moveComponents(s.regs + dst, a, n);
   writeLanes<uint32_t>(s, dst, n, [a](uint32_t c, uint32_t l) { return a[c * kLanes + l]; });
 }
 
@@ -94,13 +102,7 @@ inline void copyMasked(ExecState& s, uint32_t dst, uint32_t src, uint32_t n, Lan
   uint32_t* d = s.regs + dst;
   const uint32_t* a = s.regs + src;
   if (mask == kAllLanes) {
-    // A plain loop rather than memmove when the ranges are apart (always, for distinct values):
-    // n is a handful of components, and the call costs more than the copy.
-    const size_t words = size_t(n) * kLanes;
-    if (d + words <= a || a + words <= d)
-      for (size_t i = 0; i < words; ++i) d[i] = a[i];
-    else if (d != a)
-      std::memmove(d, a, words * 4);
+    if (d != a) moveComponents(d, a, n);
     return;
   }
   uint32_t sel[kLanes];
