@@ -51,6 +51,19 @@ std::string readFile(const std::string& path) {
   return s.str();
 }
 
+// Untimed frames before the timed ones, for at least kWarmUpTime and at least one frame:
+// caches, allocations and compiled code settle, and on a virtual machine so do the CPUs,
+// which run a thread slower for tens of frames after idling (measured on the project's
+// machine: the median of 30 two-thread frames after one warm-up frame came out 1.5-2x the
+// median of 100). Both renderers get the same warm-up.
+constexpr auto kWarmUpTime = std::chrono::milliseconds(300);
+template <class F>
+void warmUp(F&& frame) {
+  const auto start = std::chrono::steady_clock::now();
+  do frame();
+  while (std::chrono::steady_clock::now() - start < kWarmUpTime);
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v.empty() ? 0.0 : v[v.size() / 2];
@@ -129,21 +142,20 @@ Measurement measurePipette(const Config& c, const Scene& s) {
   pipeline::Renderer renderer(c.threads);
   std::vector<double> times;
   times.reserve(c.frames);  // so the bench's own bookkeeping allocates nothing between frames
-  uint64_t allocationsAfterWarmUp = 0, allocationsAtEnd = 0;
-  for (uint32_t f = 0; f <= c.frames; ++f) {  // frame 0 warms caches and allocations
-    if (f == 1) allocationsAfterWarmUp = bench::allocationCount();
+  auto frame = [&]() -> double {
     auto start = std::chrono::steady_clock::now();
     fb.clearColor(glm::vec4(0.1f, 0.1f, 0.12f, 1.0f));
     fb.clearDepth(1.0f);
     pipeline::DrawResult r = renderer.draw(call, fb);
-    double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    if (!r.ok) {
-      m.error = r.error;
-      return m;
-    }
-    if (f) times.push_back(ms);
-  }
-  allocationsAtEnd = bench::allocationCount();
+    if (!r.ok) m.error = r.error;
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  };
+  warmUp([&] { frame(); });
+  if (!m.error.empty()) return m;
+  const uint64_t allocationsAfterWarmUp = bench::allocationCount();
+  for (uint32_t f = 0; f < c.frames && m.error.empty(); ++f) times.push_back(frame());
+  if (!m.error.empty()) return m;
+  const uint64_t allocationsAtEnd = bench::allocationCount();
   m.ms = median(times);
   m.minMs = times.empty() ? 0.0 : *std::min_element(times.begin(), times.end());
   if (c.frames) m.allocationsPerFrame = double(allocationsAtEnd - allocationsAfterWarmUp) / c.frames;
@@ -174,10 +186,8 @@ void runLlvmpipeChild(const Config& c, const Scene& s, int fd) {
     gl.setMesh(mesh);
     gl.setUniforms(s.uniforms);
     std::vector<double> times;
-    for (uint32_t f = 0; f <= c.frames; ++f) {
-      double t = gl.drawFrame();
-      if (f) times.push_back(t);
-    }
+    warmUp([&] { gl.drawFrame(); });
+    for (uint32_t f = 0; f < c.frames; ++f) times.push_back(gl.drawFrame());
     ms = median(times);
     minMs = times.empty() ? 0.0 : *std::min_element(times.begin(), times.end());
     pixels = gl.readRgba8();
