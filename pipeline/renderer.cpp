@@ -80,6 +80,11 @@ struct Renderer::Scratch {
 
 namespace {
 
+// The smallest share of vertices or primitives worth handing to another thread: with the
+// pool's threads spinning between phases a hand-over costs microseconds, and a thousand
+// vertices or triangles take a few hundred.
+constexpr size_t kMinimumPart = 1024;
+
 std::string describeFailure(const interp::Module& module, const interp::RunResult& r, const char* stage) {
   std::string where = module.describeLine(r.sourceLine);
   return (where.empty() ? std::string(stage) + " shader" : where) + ": " + r.error;
@@ -198,7 +203,7 @@ void setupPrimitives(const SetupContext& c, std::span<const AssembledPrimitive> 
 // and records come out as a single thread would make them.
 uint64_t setupAndBin(const SetupContext& c, Renderer::Scratch& s, unsigned threads) {
   const uint32_t stride = c.layout.clip.stride();
-  const unsigned chunks = chunkCount(threads, s.primitives.size(), 4096);
+  const unsigned chunks = chunkCount(threads, s.primitives.size(), kMinimumPart);
   if (s.chunks.size() < chunks) s.chunks.resize(chunks);
   runChunks(s.pool.get(), s.primitives.size(), chunks, 1, [&](unsigned k, size_t begin, size_t end) {
     setupPrimitives(c, std::span(s.primitives).subspan(begin, end - begin), s.chunks[k]);
@@ -230,7 +235,7 @@ interp::RunResult shadeVertices(const DrawCall& call, uint32_t shadeCount, uint3
                                 uint64_t budget, Renderer::Scratch& s) {
   const ShaderProgram& program = *call.program;
   fetchAttributes(call, *program.vertex, s.attributes);
-  const unsigned chunks = chunkCount(threads, shadeCount, 4096);
+  const unsigned chunks = chunkCount(threads, shadeCount, kMinimumPart);
   if (s.vertexModule != program.vertex.get()) {  // another shader: new stages
     s.vertexStages.clear();
     s.vertexModule = program.vertex.get();
