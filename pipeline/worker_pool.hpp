@@ -2,7 +2,6 @@
 // (vertex shading, set-up, tiles) hand them a task instead of creating threads, which would
 // cost a few tens of microseconds and several allocations each time.
 #pragma once
-#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <mutex>
@@ -34,13 +33,11 @@ class WorkerPool {
 
   std::mutex mutex_;
   std::condition_variable wake_, finished_;
-  // Written under mutex_; atomic so that a spinning thread can watch them without it.
-  std::atomic<uint64_t> generation_{0};  // bumped for every dispatch
-  std::atomic<unsigned> pending_{0};     // shares not finished yet
-  std::atomic<bool> stopping_{false};
-  unsigned count_ = 0;
+  uint64_t generation_ = 0;  // bumped for every dispatch
+  unsigned count_ = 0, pending_ = 0;
   void (*call_)(void*, unsigned) = nullptr;
   void* task_ = nullptr;
+  bool stopping_ = false;
   std::vector<std::thread> workers_;
 };
 
