@@ -80,9 +80,9 @@ struct Renderer::Scratch {
 
 namespace {
 
-// The smallest share of vertices or primitives worth handing to another thread: with the
-// pool's threads spinning between phases a hand-over costs microseconds, and a thousand
-// vertices or triangles take a few hundred.
+// The smallest share of vertices or primitives worth handing to another thread: waking a
+// pool thread costs some tens of microseconds, and a thousand vertices or triangles take a
+// few hundred.
 constexpr size_t kMinimumPart = 1024;
 
 std::string describeFailure(const interp::Module& module, const interp::RunResult& r, const char* stage) {
