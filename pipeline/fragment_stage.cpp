@@ -160,31 +160,17 @@ void FragmentStage::load(const QuadBatch& b, const float* records, uint32_t stri
   }
 }
 
-// `chunks` vectors V of lanes from `base` on, all of triangle t. The arithmetic is
-// evaluateBarycentrics' (interpolation.hpp), lane for lane; what depends only on the triangle
-// is read once for all the chunks.
+// `chunks` vectors V of lanes from `base` on, all of triangle t: barycentricsAt
+// (interpolation.hpp) per chunk, then the varyings, with what depends only on the triangle
+// read once for all the chunks.
 template <class V>
 void FragmentStage::loadLanes(const QuadBatch& b, uint32_t base, uint32_t chunks, const SetupTriangle& t) {
   constexpr uint32_t kWidth = laneCount<V>, kMaxChunks = uint32_t(kLanes) / kWidth;
-  V l1[kMaxChunks], l2[kMaxChunks], p1[kMaxChunks], p2[kMaxChunks], oneOverW[kMaxChunks];
-  auto plane = [&](const PlaneEquation& p, V dx, V dy) [[gnu::always_inline]] {
-    return splatAs<V>(p.value) + splatAs<V>(p.dx) * dx + splatAs<V>(p.dy) * dy;
-  };
-  const V one = splatAs<V>(1.0f), zero = splatAs<V>(0.0f);
+  Barycentrics<V> bary[kMaxChunks];
   for (uint32_t c = 0; c < chunks; ++c) {
     const uint32_t lane = base + c * kWidth;
-    const V dx = loadAs<V>(b.x.data() + lane) - splatAs<V>(t.refX);
-    const V dy = loadAs<V>(b.y.data() + lane) - splatAs<V>(t.refY);
-    l1[c] = plane(t.lambda1, dx, dy);
-    l2[c] = plane(t.lambda2, dx, dy);
-    const V l0 = one - l1[c] - l2[c];
-    const V q0 = l0 * splatAs<V>(t.vertexOneOverW[0]), q1 = l1[c] * splatAs<V>(t.vertexOneOverW[1]);
-    const V q2 = l2[c] * splatAs<V>(t.vertexOneOverW[2]);
-    const V sum = q0 + q1 + q2;  // the 1/w plane, from the same barycentrics
-    const V inv = sum != zero ? one / sum : zero;
-    p1[c] = q1 * inv;
-    p2[c] = q2 * inv;
-    oneOverW[c] = sum;
+    bary[c] = barycentricsAt(t, loadAs<V>(b.x.data() + lane) - splatAs<V>(t.refX),
+                             loadAs<V>(b.y.data() + lane) - splatAs<V>(t.refY));
   }
   const float* k = coefficients_.data();
   for (size_t i = 0; i < varyings_.size(); ++i) {
@@ -196,11 +182,12 @@ void FragmentStage::loadLanes(const QuadBatch& b, uint32_t base, uint32_t chunks
       continue;
     }
     const bool smooth = v.mode == InterpolationMode::Smooth;
-    const V* w1 = smooth ? p1 : l1;
-    const V* w2 = smooth ? p2 : l2;
     for (uint32_t comp = 0; comp < v.words; ++comp, k += 3) {
       const V k0 = splatAs<V>(k[0]), k1 = splatAs<V>(k[1]), k2 = splatAs<V>(k[2]);
-      for (uint32_t c = 0; c < chunks; ++c) storeAs(dst + comp * kLanes + c * kWidth, k0 + w1[c] * k1 + w2[c] * k2);
+      for (uint32_t c = 0; c < chunks; ++c) {
+        const std::array<V, 3>& w = smooth ? bary[c].perspective : bary[c].linear;
+        storeAs(dst + comp * kLanes + c * kWidth, k0 + w[1] * k1 + w[2] * k2);
+      }
     }
   }
   const uint32_t lanes = chunks * kWidth;
@@ -209,7 +196,7 @@ void FragmentStage::loadLanes(const QuadBatch& b, uint32_t base, uint32_t chunks
     std::memcpy(dst + 0 * kLanes, b.x.data() + base, lanes * sizeof(float));
     std::memcpy(dst + 1 * kLanes, b.y.data() + base, lanes * sizeof(float));
     std::memcpy(dst + 2 * kLanes, b.z.data() + base, lanes * sizeof(float));
-    for (uint32_t c = 0; c < chunks; ++c) storeAs(dst + 3 * kLanes + c * kWidth, oneOverW[c]);
+    for (uint32_t c = 0; c < chunks; ++c) storeAs(dst + 3 * kLanes + c * kWidth, bary[c].oneOverW);
   }
   if (frontFacing_) {
     uint32_t* dst = batch_.words(frontFacing_->memoryOffset) + base;

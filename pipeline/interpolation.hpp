@@ -18,18 +18,24 @@ inline int32_t quadLaneY(int32_t quadY, uint32_t lane) { return quadY + int32_t(
 
 enum class InterpolationMode : uint8_t { Smooth, NoPerspective, Flat };
 
-// Per lane, whether covered or not (helper lanes need values too, for derivatives).
-struct QuadBarycentrics {
-  std::array<f32x4, 3> linear;       // screen-space barycentrics
-  std::array<f32x4, 3> perspective;  // perspective-correct barycentrics
-  f32x4 z;         // gl_FragCoord.z
-  f32x4 oneOverW;  // gl_FragCoord.w = 1 / w_clip
+// Per lane, whether covered or not (helper lanes need values too, for derivatives), on
+// vectors V of any width (quad_simd.hpp: f32x4 for one quad, f32xWide for several).
+template <class V>
+struct Barycentrics {
+  std::array<V, 3> linear;       // screen-space barycentrics
+  std::array<V, 3> perspective;  // perspective-correct barycentrics
+  V oneOverW;                    // gl_FragCoord.w = 1 / w_clip
+};
+// One quad's, with window z (gl_FragCoord.z).
+struct QuadBarycentrics : Barycentrics<f32x4> {
+  f32x4 z;
 };
 
-inline float evaluatePlane(const PlaneEquation& p, float dx, float dy) { return p.value + p.dx * dx + p.dy * dy; }
-inline f32x4 evaluatePlane(const PlaneEquation& p, f32x4 dx, f32x4 dy) {
-  return splat(p.value) + splat(p.dx) * dx + splat(p.dy) * dy;
+template <class V>
+[[gnu::always_inline]] inline V evaluatePlane(const PlaneEquation& p, V dx, V dy) {
+  return splatAs<V>(p.value) + splatAs<V>(p.dx) * dx + splatAs<V>(p.dy) * dy;
 }
+inline float evaluatePlane(const PlaneEquation& p, float dx, float dy) { return p.value + p.dx * dx + p.dy * dy; }
 
 // The window coordinates of the quad's pixel centres (x + 1/2, y + 1/2), and their offsets
 // from the triangle's reference vertex; small offsets keep the float planes precise.
@@ -53,18 +59,23 @@ inline QuadOffsets quadOffsets(const SetupTriangle& t, int32_t quadX, int32_t qu
 // skip the rest of evaluateQuad.
 inline f32x4 quadDepth(const SetupTriangle& t, const QuadOffsets& o) { return evaluatePlane(t.z, o.dx, o.dy); }
 
-// The barycentrics and 1/w at the quad's pixel centres, the four lanes at once; `out.z` is
-// left to quadDepth. Inline: it runs for every quad.
+// The barycentrics and 1/w at pixel centres offset (dx, dy) from the triangle's reference
+// vertex, all of V's lanes at once. Inline: it runs for every quad.
+template <class V>
+[[gnu::always_inline]] inline Barycentrics<V> barycentricsAt(const SetupTriangle& t, V dx, V dy) {
+  const V l1 = evaluatePlane(t.lambda1, dx, dy), l2 = evaluatePlane(t.lambda2, dx, dy);
+  const V l0 = splatAs<V>(1.0f) - l1 - l2;
+  const V q0 = l0 * splatAs<V>(t.vertexOneOverW[0]), q1 = l1 * splatAs<V>(t.vertexOneOverW[1]);
+  const V q2 = l2 * splatAs<V>(t.vertexOneOverW[2]);
+  const V sum = q0 + q1 + q2;  // the 1/w plane, from the same barycentrics
+  const V zero = splatAs<V>(0.0f);
+  const V inv = sum != zero ? splatAs<V>(1.0f) / sum : zero;
+  return {{l0, l1, l2}, {q0 * inv, q1 * inv, q2 * inv}, sum};
+}
+
+// The quad's barycentrics; `out.z` is left to quadDepth.
 inline void evaluateBarycentrics(const SetupTriangle& t, const QuadOffsets& o, QuadBarycentrics& out) {
-  f32x4 l1 = evaluatePlane(t.lambda1, o.dx, o.dy), l2 = evaluatePlane(t.lambda2, o.dx, o.dy);
-  f32x4 l0 = splat(1.0f) - l1 - l2;
-  out.linear = {l0, l1, l2};
-  f32x4 q0 = l0 * splat(t.vertexOneOverW[0]), q1 = l1 * splat(t.vertexOneOverW[1]);
-  f32x4 q2 = l2 * splat(t.vertexOneOverW[2]);
-  f32x4 sum = q0 + q1 + q2;  // the 1/w plane, from the same barycentrics
-  f32x4 inv = sum != splat(0.0f) ? splat(1.0f) / sum : splat(0.0f);
-  out.perspective = {q0 * inv, q1 * inv, q2 * inv};
-  out.oneOverW = sum;
+  static_cast<Barycentrics<f32x4>&>(out) = barycentricsAt(t, o.dx, o.dy);
 }
 
 // Everything at once, for the quad at (quadX, quadY) (x, y even).

@@ -33,6 +33,16 @@ in vec3 vColor;
 out vec4 fragColor;
 void main() { fragColor = vec4(vColor, 1.0); }
 )";
+// Never leaves its loop (line 6): every fragment runs out of its instruction budget.
+const char* kRunawayFs = R"(#version 330 core
+in vec3 vColor;
+out vec4 fragColor;
+void main() {
+  float x = 0.0;
+  while (vColor.r < 2.0) { x += 1.0; }
+  fragColor = vec4(x);
+}
+)";
 
 AttributeStream stream(const char* name, int32_t location, uint32_t components) {
   AttributeStream a;
@@ -297,15 +307,7 @@ void main() { gl_FragColor = vec4(k); }
 }
 
 TEST(Renderer, RunawayFragmentShaderStopsWithItsLine) {
-  ShaderProgram p = makeProgram(kFlatVs, R"(#version 330 core
-in vec3 vColor;
-out vec4 fragColor;
-void main() {
-  float x = 0.0;
-  while (vColor.r < 2.0) { x += 1.0; }
-  fragColor = vec4(x);
-}
-)");
+  ShaderProgram p = makeProgram(kFlatVs, kRunawayFs);
   ASSERT_TRUE(p.vertex);
   Framebuffer fb({8, 8, {ColorFormat::Rgba8Unorm}, false});
   Renderer renderer;
@@ -320,15 +322,7 @@ void main() {
 TEST(Renderer, DeferredClearReachesEveryTileEvenWhenTheDrawFails) {
   // The clear is carried out per tile by the fragment workers. A shader that runs away in the
   // first tile stops them there: the tiles they never reached must still be cleared.
-  ShaderProgram p = makeProgram(kFlatVs, R"(#version 330 core
-in vec3 vColor;
-out vec4 fragColor;
-void main() {
-  float x = 0.0;
-  while (vColor.r < 2.0) { x += 1.0; }
-  fragColor = vec4(x);
-}
-)");
+  ShaderProgram p = makeProgram(kFlatVs, kRunawayFs);
   ASSERT_TRUE(p.vertex);
   const uint32_t size = 3 * Rasterizer::kTileSize;
   Framebuffer fb({size, size, {ColorFormat::Rgba8Unorm}, true});
