@@ -77,7 +77,14 @@ glm::vec4 blendColors(const BlendState& state, const glm::vec4& src, const glm::
 }
 
 OutputMerger::OutputMerger(const DrawState& state, Framebuffer& framebuffer)
-    : state_(state), framebuffer_(framebuffer), depthTested_(state.depth.testEnable && framebuffer.hasDepth()) {}
+    : state_(state), framebuffer_(framebuffer), depthTested_(state.depth.testEnable && framebuffer.hasDepth()) {
+  if (depthTested_) {
+    DepthBuffer& buffer = framebuffer.depthBuffer();
+    depth_ = buffer.row(0);
+    depthWidth_ = buffer.width();
+    depthHeight_ = buffer.height();
+  }
+}
 
 bool OutputMerger::wouldPassDepth(uint32_t x, uint32_t y, float z) const {
   if (!state_.depth.testEnable || !framebuffer_.hasDepth()) return true;

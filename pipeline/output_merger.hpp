@@ -47,13 +47,16 @@ class OutputMerger {
   const DrawState& state_;
   Framebuffer& framebuffer_;
   bool depthTested_;  // the test is on and there is a depth buffer
+  // The depth values, fetched once (which carries out a recorded clear): the quad test then
+  // addresses them directly.
+  float* depth_ = nullptr;
+  uint32_t depthWidth_ = 0, depthHeight_ = 0;
 };
 
 // Inline: it runs for every quad.
 [[gnu::always_inline]] inline uint32_t OutputMerger::testDepthQuad(int32_t x, int32_t y, f32x4 z, uint32_t mask) {
   if (!depthTested_ || !mask) return mask;
-  DepthBuffer& buffer = framebuffer_.depthBuffer();
-  if (uint32_t(x) + 1 >= buffer.width() || uint32_t(y) + 1 >= buffer.height()) {
+  if (uint32_t(x) + 1 >= depthWidth_ || uint32_t(y) + 1 >= depthHeight_) {
     // The quad hangs over the top or right edge: its outside lanes have no pixel to read.
     uint32_t pass = 0;
     for (uint32_t l = 0; l < 4; ++l)
@@ -64,8 +67,8 @@ class OutputMerger {
   // NotEqual and Always, as the scalar comparison does).
   z = z < splat(0.0f) ? splat(0.0f) : z;
   z = splat(1.0f) < z ? splat(1.0f) : z;
-  float* row0 = buffer.row(uint32_t(y)) + x;
-  float* row1 = buffer.row(uint32_t(y) + 1) + x;
+  float* row0 = depth_ + size_t(y) * depthWidth_ + x;
+  float* row1 = row0 + depthWidth_;
   const f32x4 stored = f32x4(loadQuadRows(row0, row1));  // lanes 0, 1: row y; lanes 2, 3: row y + 1
   i32x4 pass;
   switch (state_.depth.func) {

@@ -50,6 +50,8 @@ struct alignas(64) TileWorker {
   // (RGBA8, no blending, every channel written) the shader output to convert straight from.
   uint32_t targets = 0;
   std::array<const float*, kMaxColorTargets> plainOutputs{};
+  // Per tile: the RGBA8 bytes of each plain target, fetched once it is cleared.
+  std::array<uint8_t*, kMaxColorTargets> plainPixels{};
   // Per batch: the quads being shaded, and each plain target's pixels packed from them.
   QuadBatch batch;
   alignas(64) std::array<std::array<uint32_t, interp::kLanes>, kMaxColorTargets> packed{};
@@ -356,17 +358,18 @@ bool shadeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger, c
     for (uint32_t target = 0; target < targets; ++target) {
       if (plain[target]) {
         const uint32_t* pixels = w.packed[target].data() + s * kQuadLanes;
-        ColorTarget& ct = c.framebuffer.colorTarget(target);
-        if (uint32_t(q.x) + 1 < ct.width() && uint32_t(q.y) + 1 < ct.height()) {
+        const uint32_t width = c.framebuffer.width();
+        if (uint32_t(q.x) + 1 < width && uint32_t(q.y) + 1 < c.framebuffer.height()) {
           // Two rows of two adjacent pixels, the live lanes blended over what is there: no
           // branch on the coverage, which edge quads would mispredict.
-          uint8_t* row0 = ct.rgba8At(q.x, q.y);
-          uint8_t* row1 = ct.rgba8At(q.x, q.y + 1);
+          uint8_t* row0 = w.plainPixels[target] + (size_t(q.y) * width + uint32_t(q.x)) * 4;
+          uint8_t* row1 = row0 + size_t(width) * 4;
           u32x4 fresh;
           std::memcpy(&fresh, pixels, sizeof fresh);
           const i32x4 keep = (i32x4{1, 2, 4, 8} & int32_t(live)) != 0;
           storeQuadRows(row0, row1, keep ? fresh : loadQuadRows(row0, row1));
         } else {  // the quad hangs over the top or right edge
+          ColorTarget& ct = c.framebuffer.colorTarget(target);
           for (uint32_t l = 0; l < kQuadLanes; ++l)
             if ((live >> l) & 1u) std::memcpy(ct.rgba8At(quadLaneX(q.x, l), quadLaneY(q.y, l)), pixels + l, 4);
         }
@@ -382,6 +385,8 @@ bool shadeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger, c
 
 void shadeTile(const FragmentContext& c, TileWorker& w, uint32_t tile) {
   if (c.clears.any) c.clears.apply(c.framebuffer, c.rasterizer, tile);
+  for (uint32_t t = 0; t < w.targets; ++t)
+    if (w.plainOutputs[t]) w.plainPixels[t] = c.framebuffer.colorTarget(t).rgba8At(0, 0);
   w.quads.clear();
   c.rasterizer.rasterizeTile(tile, w.quads);
   OutputMerger merger(c.call.state, c.framebuffer);
