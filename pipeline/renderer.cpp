@@ -146,7 +146,9 @@ void setupTriangleFrom(const SetupContext& c, SetupChunk& chunk, std::array<uint
   std::array<WindowVertex, 3> w;
   for (int i = 0; i < 3; ++i)
     w[i] = toWindow(recordOf(c, chunk, v[i]), c.call.state.viewport, c.call.state.depthRange);
-  if (auto t = setupTriangle(w, v, provoking, c.call.state.raster, c.scissor)) chunk.triangles.push_back(*t);
+  // Set up in place at the end of the list, dropped again when there is nothing to draw.
+  if (!setupTriangleInto(w, v, provoking, c.call.state.raster, c.scissor, chunk.triangles.emplace_back()))
+    chunk.triangles.pop_back();
 }
 
 // Clipping and set-up of primitives [begin, end). Clipped polygons append their new vertices

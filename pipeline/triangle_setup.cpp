@@ -97,18 +97,18 @@ bool isCulled(bool frontFacing, CullMode mode) {
   return false;
 }
 
-// The triangle without facing or culling (points and lines). Reorders to CCW if needed.
-std::optional<SetupTriangle> setupUnculled(std::array<WindowVertex, 3> v, std::array<uint32_t, 3> vertex,
-                                           uint32_t provokingVertex, const ScissorRect& scissor,
-                                           bool* counterClockwise) {
+// The triangle without facing or culling (points and lines), into `t` (default-constructed);
+// reorders to CCW if needed. False when it is degenerate, not finite, or covers no pixel.
+bool setupUnculled(std::array<WindowVertex, 3> v, std::array<uint32_t, 3> vertex, uint32_t provokingVertex,
+                   const ScissorRect& scissor, bool* counterClockwise, SetupTriangle& t) {
   for (const WindowVertex& w : v)
     if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.z) || !std::isfinite(w.oneOverW))
-      return std::nullopt;
+      return false;
   std::array<int64_t, 3> X{snap(v[0].x), snap(v[1].x), snap(v[2].x)};
   std::array<int64_t, 3> Y{snap(v[0].y), snap(v[1].y), snap(v[2].y)};
   // Twice the signed area; positive when v0 v1 v2 runs counter-clockwise (y up).
   int64_t area2 = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
-  if (area2 == 0) return std::nullopt;
+  if (area2 == 0) return false;
   if (counterClockwise) *counterClockwise = area2 > 0;
   if (area2 < 0) {  // swap 1 and 2 so the edge functions are positive inside
     std::swap(v[1], v[2]);
@@ -117,11 +117,9 @@ std::optional<SetupTriangle> setupUnculled(std::array<WindowVertex, 3> v, std::a
     std::swap(Y[1], Y[2]);
     area2 = -area2;
   }
-  SetupTriangle t;
   t.vertex = vertex;
   t.provokingVertex = provokingVertex;
-  if (!buildTriangle(v, X, Y, area2, scissor, t)) return std::nullopt;
-  return t;
+  return buildTriangle(v, X, Y, area2, scissor, t);
 }
 
 }  // namespace
@@ -147,14 +145,20 @@ ScissorRect makeScissor(uint32_t framebufferWidth, uint32_t framebufferHeight, c
   return r;
 }
 
+bool setupTriangleInto(const std::array<WindowVertex, 3>& v, const std::array<uint32_t, 3>& vertex,
+                       uint32_t provokingVertex, const RasterState& raster, const ScissorRect& scissor,
+                       SetupTriangle& t) {
+  bool ccw = true;
+  if (!setupUnculled(v, vertex, provokingVertex, scissor, &ccw, t)) return false;
+  t.frontFacing = ccw == (raster.frontFace == FrontFace::CounterClockwise);
+  return !isCulled(t.frontFacing, raster.cullMode);
+}
+
 std::optional<SetupTriangle> setupTriangle(const std::array<WindowVertex, 3>& v, const std::array<uint32_t, 3>& vertex,
                                            uint32_t provokingVertex, const RasterState& raster,
                                            const ScissorRect& scissor) {
-  bool ccw = true;
-  std::optional<SetupTriangle> t = setupUnculled(v, vertex, provokingVertex, scissor, &ccw);
-  if (!t) return std::nullopt;
-  t->frontFacing = ccw == (raster.frontFace == FrontFace::CounterClockwise);
-  if (isCulled(t->frontFacing, raster.cullMode)) return std::nullopt;
+  SetupTriangle t;
+  if (!setupTriangleInto(v, vertex, provokingVertex, raster, scissor, t)) return std::nullopt;
   return t;
 }
 
@@ -172,13 +176,13 @@ uint32_t setupPoint(const WindowVertex& center, float size, uint32_t vertex, con
   tl.y = tr.y = center.y + h;
   uint32_t n = 0;
   for (const auto& tri : {std::array<WindowVertex, 3>{bl, br, tr}, std::array<WindowVertex, 3>{bl, tr, tl}}) {
-    std::optional<SetupTriangle> t = setupUnculled(tri, {vertex, vertex, vertex}, vertex, scissor, nullptr);
-    if (!t) continue;
-    t->kind = PrimitiveKind::Point;
-    t->pointX = center.x;
-    t->pointY = center.y;
-    t->pointSize = size;
-    out[n++] = *t;
+    SetupTriangle t;
+    if (!setupUnculled(tri, {vertex, vertex, vertex}, vertex, scissor, nullptr, t)) continue;
+    t.kind = PrimitiveKind::Point;
+    t.pointX = center.x;
+    t.pointY = center.y;
+    t.pointSize = size;
+    out[n++] = t;
   }
   return n;
 }
@@ -201,10 +205,10 @@ uint32_t setupLine(const WindowVertex& a, const WindowVertex& b, float width, ui
   const std::array<std::array<WindowVertex, 3>, 2> tris{{{a0, b0, b1}, {a0, b1, a1}}};
   const std::array<std::array<uint32_t, 3>, 2> ids{{{vertexA, vertexB, vertexB}, {vertexA, vertexB, vertexA}}};
   for (int i = 0; i < 2; ++i) {
-    std::optional<SetupTriangle> t = setupUnculled(tris[i], ids[i], provokingVertex, scissor, nullptr);
-    if (!t) continue;
-    t->kind = PrimitiveKind::Line;
-    out[n++] = *t;
+    SetupTriangle t;
+    if (!setupUnculled(tris[i], ids[i], provokingVertex, scissor, nullptr, t)) continue;
+    t.kind = PrimitiveKind::Line;
+    out[n++] = t;
   }
   return n;
 }

@@ -71,6 +71,11 @@ struct SetupTriangle {
 std::optional<SetupTriangle> setupTriangle(const std::array<WindowVertex, 3>& v, const std::array<uint32_t, 3>& vertex,
                                            uint32_t provokingVertex, const RasterState& raster,
                                            const ScissorRect& scissor);
+// The same into `out`, which must be default-constructed (the renderer sets triangles up in
+// place at the end of its list); false when there is nothing to draw.
+bool setupTriangleInto(const std::array<WindowVertex, 3>& v, const std::array<uint32_t, 3>& vertex,
+                       uint32_t provokingVertex, const RasterState& raster, const ScissorRect& scissor,
+                       SetupTriangle& out);
 
 // A point of `size` pixels: the square centred on it, as two triangles.
 uint32_t setupPoint(const WindowVertex& center, float size, uint32_t vertex, const ScissorRect& scissor,
