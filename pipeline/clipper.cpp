@@ -125,7 +125,11 @@ void Clipper::emitPolygon(const double* vertices, uint32_t count, ClippedPolygon
 }
 
 ClipOutcome Clipper::clipTriangle(const float* v0, const float* v1, const float* v2, ClippedPolygon& out) {
-  uint32_t m0 = outsideMask(v0), m1 = outsideMask(v1), m2 = outsideMask(v2);
+  return clipTriangle(v0, v1, v2, outsideMask(v0), outsideMask(v1), outsideMask(v2), out);
+}
+
+ClipOutcome Clipper::clipTriangle(const float* v0, const float* v1, const float* v2, uint32_t m0, uint32_t m1,
+                                  uint32_t m2, ClippedPolygon& out) {
   if ((m0 | m1 | m2) == 0) return ClipOutcome::Inside;
   if ((m0 & m1 & m2) != 0) return ClipOutcome::Culled;  // all three beyond one plane
   const uint32_t stride = layout_.stride();

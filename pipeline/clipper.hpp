@@ -49,6 +49,12 @@ class Clipper {
   // Clips triangle v0 v1 v2, keeping its winding order. A Clipped result is a convex polygon of
   // 3..kMaxClippedVertices vertices, to be fanned from its vertex 0.
   ClipOutcome clipTriangle(const float* v0, const float* v1, const float* v2, ClippedPolygon& out);
+  // The same with the vertices' outsideMask values already known (computed once per vertex
+  // when vertices are shared).
+  ClipOutcome clipTriangle(const float* v0, const float* v1, const float* v2, uint32_t m0, uint32_t m1, uint32_t m2,
+                           ClippedPolygon& out);
+  // Bit k set when vertex v is outside plane k.
+  uint32_t outsideMask(const float* v) const;
   // Clips segment v0 v1; a Clipped result has exactly 2 vertices, in the original direction.
   ClipOutcome clipLine(const float* v0, const float* v1, ClippedPolygon& out);
   // GL clips a point by its vertex alone: drawn when inside the view volume and every enabled
@@ -59,7 +65,6 @@ class Clipper {
 
  private:
   template <class T> double planeDistance(const T* v, uint32_t plane) const;
-  uint32_t outsideMask(const float* v) const;
   uint32_t clipPolygonAgainst(uint32_t plane, const double* in, uint32_t count, double* out) const;
   template <class T> void crossVertex(const T* inside, const T* outside, double dIn, double dOut,
                                       uint32_t plane, T* out) const;

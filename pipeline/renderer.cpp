@@ -72,6 +72,8 @@ struct Renderer::Scratch {
   std::vector<AssembledPrimitive> primitives;
   std::vector<SetupChunk> chunks;
   std::vector<uint32_t> chunkBases;
+  std::vector<WindowVertex> windowVertices;  // setupAndBin: per record, computed once
+  std::vector<uint32_t> outcodes;
   std::optional<Rasterizer> rasterizer;
   std::vector<TileWorker> tileWorkers;
   // shadeFragments: per tile, whether a worker has taken it (and so done its deferred clears).
@@ -133,6 +135,10 @@ struct SetupContext {
   ScissorRect scissor;
   const std::vector<float>& records;  // the vertex stage's records (clipped vertices not yet among them)
   uint32_t shaded;                    // how many records that is
+  // Per record, computed once by setupAndBin (a vertex is shared by about six triangles): its
+  // window position and its clipper outsideMask.
+  const WindowVertex* windows = nullptr;
+  const uint32_t* outcodes = nullptr;
 };
 
 // Vertex v's record: the vertex stage's, or one of this chunk's clipped vertices.
@@ -145,7 +151,8 @@ const float* recordOf(const SetupContext& c, const SetupChunk& chunk, uint32_t v
 void setupTriangleFrom(const SetupContext& c, SetupChunk& chunk, std::array<uint32_t, 3> v, uint32_t provoking) {
   std::array<WindowVertex, 3> w;
   for (int i = 0; i < 3; ++i)
-    w[i] = toWindow(recordOf(c, chunk, v[i]), c.call.state.viewport, c.call.state.depthRange);
+    w[i] = v[i] < c.shaded ? c.windows[v[i]]
+                           : toWindow(recordOf(c, chunk, v[i]), c.call.state.viewport, c.call.state.depthRange);
   // Set up in place at the end of the list, dropped again when there is nothing to draw.
   if (!setupTriangleInto(w, v, provoking, c.call.state.raster, c.scissor, chunk.triangles.emplace_back()))
     chunk.triangles.pop_back();
@@ -157,9 +164,7 @@ void setupTriangleFrom(const SetupContext& c, SetupChunk& chunk, std::array<uint
 void setupPrimitives(const SetupContext& c, std::span<const AssembledPrimitive> primitives, SetupChunk& chunk) {
   const uint32_t stride = c.layout.clip.stride();
   const RasterState& raster = c.call.state.raster;
-  if (chunk.clipper) chunk.clipper->reset(c.layout.clip, raster.clipDistancesEnabled);
-  else chunk.clipper.emplace(c.layout.clip, raster.clipDistancesEnabled);
-  Clipper& clipper = *chunk.clipper;
+  Clipper& clipper = *chunk.clipper;  // reset by setupAndBin
   auto record = [&](uint32_t v) { return recordOf(c, chunk, v); };
   auto appendPolygon = [&]() {
     uint32_t base = c.shaded + static_cast<uint32_t>(chunk.extraRecords.size() / stride);
@@ -171,7 +176,9 @@ void setupPrimitives(const SetupContext& c, std::span<const AssembledPrimitive> 
   chunk.extraRecords.clear();
   for (const AssembledPrimitive& p : primitives) {
     if (p.vertexCount == 3) {
-      ClipOutcome o = clipper.clipTriangle(record(p.vertex[0]), record(p.vertex[1]), record(p.vertex[2]), chunk.polygon);
+      ClipOutcome o = clipper.clipTriangle(record(p.vertex[0]), record(p.vertex[1]), record(p.vertex[2]),
+                                           c.outcodes[p.vertex[0]], c.outcodes[p.vertex[1]], c.outcodes[p.vertex[2]],
+                                           chunk.polygon);
       if (o == ClipOutcome::Inside) setupTriangleFrom(c, chunk, p.vertex, p.provoking);
       if (o != ClipOutcome::Clipped) continue;
       uint32_t base = appendPolygon();
@@ -205,10 +212,31 @@ void setupPrimitives(const SetupContext& c, std::span<const AssembledPrimitive> 
 // Set-up of every primitive in `chunks` parts on as many threads, then the clipped vertices
 // appended to the records in part order and the parts binned (in parallel again). Triangles
 // and records come out as a single thread would make them.
-uint64_t setupAndBin(const SetupContext& c, Renderer::Scratch& s, unsigned threads) {
-  const uint32_t stride = c.layout.clip.stride();
+uint64_t setupAndBin(const SetupContext& context, Renderer::Scratch& s, unsigned threads) {
+  const uint32_t stride = context.layout.clip.stride();
   const unsigned chunks = chunkCount(threads, s.primitives.size(), kMinimumPart);
-  if (s.chunks.size() < chunks) s.chunks.resize(chunks);
+  const unsigned vertexChunks = chunkCount(threads, context.shaded, kMinimumPart);
+  if (s.chunks.size() < std::max(chunks, vertexChunks)) s.chunks.resize(std::max(chunks, vertexChunks));
+  const RasterState& raster = context.call.state.raster;
+  for (unsigned k = 0; k < std::max(chunks, vertexChunks); ++k) {
+    SetupChunk& chunk = s.chunks[k];
+    if (chunk.clipper) chunk.clipper->reset(context.layout.clip, raster.clipDistancesEnabled);
+    else chunk.clipper.emplace(context.layout.clip, raster.clipDistancesEnabled);
+  }
+  // Each vertex's window position and clip codes, once rather than once per triangle using it.
+  s.windowVertices.resize(context.shaded);
+  s.outcodes.resize(context.shaded);
+  runChunks(s.pool.get(), context.shaded, vertexChunks, 1, [&](unsigned k, size_t begin, size_t end) {
+    const Clipper& clipper = *s.chunks[k].clipper;
+    for (size_t v = begin; v < end; ++v) {
+      const float* record = context.records.data() + v * stride;
+      s.outcodes[v] = clipper.outsideMask(record);
+      s.windowVertices[v] = toWindow(record, context.call.state.viewport, context.call.state.depthRange);
+    }
+  });
+  SetupContext c = context;
+  c.windows = s.windowVertices.data();
+  c.outcodes = s.outcodes.data();
   runChunks(s.pool.get(), s.primitives.size(), chunks, 1, [&](unsigned k, size_t begin, size_t end) {
     setupPrimitives(c, std::span(s.primitives).subspan(begin, end - begin), s.chunks[k]);
   });
