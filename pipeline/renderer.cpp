@@ -251,9 +251,10 @@ uint64_t setupAndBin(const SetupContext& context, Renderer::Scratch& s, unsigned
   s.rasterizer->resetBins(chunks);
   runChunks(s.pool.get(), chunks, chunks, 1, [&](unsigned k, size_t, size_t) {
     const uint32_t shift = bases[k] - shaded;
-    for (SetupTriangle& t : s.chunks[k].triangles)
-      for (uint32_t& v : t.vertex)
-        if (v >= shaded) v += shift;
+    if (shift != 0 && !s.chunks[k].extraRecords.empty())  // else no triangle names a clipped vertex, or it is in place
+      for (SetupTriangle& t : s.chunks[k].triangles)
+        for (uint32_t& v : t.vertex)
+          if (v >= shaded) v += shift;
     s.rasterizer->binChunk(k, s.chunks[k].triangles);
   });
   uint64_t triangles = 0;
