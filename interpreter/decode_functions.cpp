@@ -229,6 +229,7 @@ void ModuleDecoder::lowerFunction(const RawFunction& rf, uint32_t functionIndex)
   Module& m = d_.module();
   std::vector<uint32_t> order = structuredOrder(rf);
   d_.currentFunction = functionIndex;
+  d_.inEntryFunction = rf.id == entryId_;
   d_.blockIndexByLabel.clear();
   for (uint32_t i = 0; i < order.size(); ++i) d_.blockIndexByLabel[rf.blocks[order[i]].label] = i;
   Function& f = m.functions[functionIndex];

@@ -81,6 +81,7 @@ class Decoder {
 
   // Set per decoded function body, and per block: its first instruction in Module::instructions.
   uint32_t currentFunction = 0;
+  bool inEntryFunction = false;  // the entry point's body: it runs for every launched lane
   uint32_t blockStart = 0;
   std::unordered_map<uint32_t, uint32_t> blockIndexByLabel;  // function-relative
 

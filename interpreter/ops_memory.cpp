@@ -97,11 +97,14 @@ void lowerLoad(Decoder& d, const RawInstruction& ri) {
 
 // Store forwarding: `OpStore %var %v` right after the instruction that made %v, when the store
 // is %v's only use, lets that instruction write %var's words itself. Only for composite
-// construction (vec4(color, 1.0) into an output, the commonest store): its copies honour
-// divergence exactly as the store's masked copy does, and it reads only its pieces, which
-// must not overlap the variable.
+// construction (vec4(color, 1.0) into an output, the commonest store): it reads only its
+// pieces, which must not overlap the variable, and its copies honour divergence as the
+// store's masked copy does. Only in the entry point, though: where no lane has diverged a
+// copy writes every lane, which in a function called by some lanes would overwrite the
+// others' variables (registers do not matter: those lanes never read the callee's again).
 bool forwardIntoStore(Decoder& d, uint32_t valueId, uint32_t valueReg, uint32_t target, uint32_t words) {
   Module& m = d.module();
+  if (!d.inEntryFunction) return false;
   if (valueId >= d.uses.size() || d.uses[valueId] != 1) return false;
   if (m.instructions.size() <= d.blockStart) return false;  // nothing before it in this block
   Instruction& last = m.instructions.back();

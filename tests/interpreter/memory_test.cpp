@@ -114,6 +114,40 @@ TEST(Memory, ForwardedStoreUnderDivergenceOnlyTouchesActiveLanes) {
   }
 }
 
+TEST(Memory, StoreInACalleeCalledBySomeLanesLeavesTheOthersAlone) {
+  // The callee builds a vec4 only to store it to out0. Called for half the lanes, it must not
+  // write the other half's out0 (which a composite built in place for every lane would).
+  auto m = buildFragment(R"(
+      %paint = OpFunction %void None %fnv
+      %pe = OpLabel
+      %pv = OpCompositeConstruct %v4f %f1 %f1 %f1 %f1
+      OpStore %out0 %pv
+      OpReturn
+      OpFunctionEnd)", R"(
+      OpStore %out0 %b
+      %x = OpCompositeExtract %f32 %a 0
+      %c = OpFOrdLessThan %bool %x %f1
+      OpSelectionMerge %merge None
+      OpBranchConditional %c %then %merge
+   %then = OpLabel
+      %r = OpFunctionCall %void %paint
+      OpBranch %merge
+  %merge = OpLabel
+      OpReturn)");
+  ASSERT_TRUE(m);
+  std::vector<Vec4> a, b;
+  for (uint32_t l = 0; l < interp::kLanes; ++l) {
+    a.push_back({float(l % 2), 0, 0, 0});
+    b.push_back({-1, -2, -3, float(l)});
+  }
+  LaneRun r = runLanes(m, a, b);
+  ASSERT_TRUE(r.result.ok) << r.result.error;
+  for (uint32_t l = 0; l < interp::kLanes; ++l) {
+    EXPECT_FLOAT_EQ(r.out[l][0], l % 2 == 0 ? 1.0f : -1.0f) << l;
+    EXPECT_FLOAT_EQ(r.out[l][3], l % 2 == 0 ? 1.0f : float(l)) << l;
+  }
+}
+
 TEST(Memory, StoreOfAValueUsedTwiceIsKept) {
   // %v is stored and used again: it needs its own register, so the store stays a copy.
   auto m = buildFragment("%poutf = OpTypePointer Output %f32", R"(
