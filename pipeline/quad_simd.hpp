@@ -1,7 +1,8 @@
-// Four-lane vectors for the per-quad work around the interpreter (barycentrics, varyings,
-// depth, colour conversion). A 2x2 quad is exactly one 128-bit vector of floats, so GCC's
-// vector extensions give SSE/AVX code without intrinsics and with the same arithmetic, lane
-// for lane, as the scalar expressions they replace (the operations are element-wise IEEE).
+// Vectors for the per-quad work around the interpreter (barycentrics, varyings, depth, colour
+// conversion): four lanes, one 2x2 quad in a 128-bit vector, and the wide ones (f32xWide, two
+// quads with AVX) for runs of quads of one triangle. GCC's vector extensions give SSE/AVX code
+// without intrinsics and with the same arithmetic, lane for lane, as the scalar expressions
+// they replace (the operations are element-wise IEEE).
 #pragma once
 #include <cstdint>
 #include <cstring>
@@ -53,15 +54,6 @@ inline uint32_t laneBits(i32x4 m) {
 #endif
 }
 
-// toUnorm8 (framebuffer.hpp) on four values: 0 for NaN and v <= 0, 255 for v >= 1, else
-// trunc(v * 255 + 0.5). Clamping first gives the same bytes: 1 * 255 + 0.5 truncates to 255.
-inline i32x4 toUnorm8x4(f32x4 v) {
-  f32x4 zero = splat(0.0f), one = splat(1.0f);
-  f32x4 c = v > zero ? v : zero;  // NaN compares false: 0
-  c = c < one ? c : one;
-  return __builtin_convertvector(c * splat(255.0f) + splat(0.5f), i32x4);
-}
-
 // Vectors for work on a whole batch of lanes: the widest the target handles natively (eight
 // lanes with AVX; GCC splits wider generic vectors badly, a select becoming per-lane branches),
 // used a chunk at a time.
@@ -93,6 +85,17 @@ template <class V>
 template <class V>
 [[gnu::always_inline]] inline void storeAs(void* p, V v) {
   std::memcpy(p, &v, sizeof v);
+}
+
+// toUnorm8 (framebuffer.hpp) on every lane of V, as the integer vector I of its width: 0 for
+// NaN and v <= 0, 255 for v >= 1, else trunc(v * 255 + 0.5). Clamping first gives the same
+// bytes: 1 * 255 + 0.5 truncates to 255.
+template <class V, class I>
+[[gnu::always_inline]] inline I toUnorm8Lanes(V v) {
+  const V zero = splatAs<V>(0.0f), one = splatAs<V>(1.0f);
+  V c = v > zero ? v : zero;  // NaN compares false: 0
+  c = c < one ? c : one;
+  return __builtin_convertvector(c * splatAs<V>(255.0f) + splatAs<V>(0.5f), I);
 }
 
 }  // namespace pipette::pipeline

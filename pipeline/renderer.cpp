@@ -329,20 +329,14 @@ struct FragmentContext {
 };
 
 // RGBA8 pixels of every lane of a float vec4 output stored [component][lane], as
-// little-endian words whose bytes are R, G, B, A: toUnorm8x4 (quad_simd.hpp) per channel,
-// on wide vectors.
+// little-endian words whose bytes are R, G, B, A (toUnorm8 per channel), on wide vectors.
 void packRgba8(const float* output, uint32_t* packed) {
   static_assert(std::endian::native == std::endian::little, "RGBA8 words are stored as bytes R, G, B, A");
-  constexpr size_t kWidth = laneCount<f32xWide>;
-  const f32xWide zero = splatAs<f32xWide>(0.0f), one = splatAs<f32xWide>(1.0f);
-  for (size_t lane = 0; lane < interp::kLanes; lane += kWidth) {
+  for (size_t lane = 0; lane < interp::kLanes; lane += laneCount<f32xWide>) {
     u32xWide pixels{};
     for (uint32_t ch = 0; ch < 4; ++ch) {
-      f32xWide v = loadAs<f32xWide>(output + ch * interp::kLanes + lane);
-      v = v > zero ? v : zero;  // NaN compares false: 0
-      v = v < one ? v : one;
-      const i32xWide bytes = __builtin_convertvector(v * splatAs<f32xWide>(255.0f) + splatAs<f32xWide>(0.5f), i32xWide);
-      pixels |= u32xWide(bytes) << (8u * ch);
+      const f32xWide v = loadAs<f32xWide>(output + ch * interp::kLanes + lane);
+      pixels |= u32xWide(toUnorm8Lanes<f32xWide, i32xWide>(v)) << (8u * ch);
     }
     storeAs(packed + lane, pixels);
   }

@@ -11,11 +11,7 @@ namespace pipette::frontend {
 namespace {
 
 // The text with the insertions applied.
-std::string braced(const std::string& text) {
-  LoweringPlan plan;
-  plan.insertions = scopeDoWhileBodies(tokenizeGlsl(text));
-  return textForGlslang(plan, text);
-}
+std::string braced(const std::string& text) { return test::withInsertions(text, scopeDoWhileBodies); }
 
 TEST(DoWhileScope, SimpleBodiesGetTheirOwnScope) {
   EXPECT_EQ(braced("do\n  int i = (j++, 0);\nwhile (i <= 0);"), "do\n  {int i = (j++, 0);}\nwhile (i <= 0);");

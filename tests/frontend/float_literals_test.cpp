@@ -10,11 +10,7 @@
 namespace pipette::frontend {
 namespace {
 
-std::string rounded(const std::string& text) {
-  LoweringPlan plan;
-  plan.insertions = roundFloatLiterals(tokenizeGlsl(text));
-  return textForGlslang(plan, text);
-}
+std::string rounded(const std::string& text) { return test::withInsertions(text, roundFloatLiterals); }
 
 TEST(FloatLiterals, InexactLiteralsBecomeTheirFloatValue) {
   EXPECT_EQ(rounded("float x = 3.1415926535;"), "float x = 3.1415927410125732;");

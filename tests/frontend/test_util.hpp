@@ -6,6 +6,8 @@
 #include <string>
 
 #include "frontend/glsl_compiler.hpp"
+#include "frontend/glsl_tokens.hpp"
+#include "frontend/shader_lowering.hpp"
 
 namespace pipette::frontend::test {
 
@@ -31,6 +33,15 @@ inline std::string readSourceFile(const std::string& relative) {
 inline CompiledShader compileFile(const std::string& relative, CompileOptions options = {}) {
   ShaderStage stage = stageFromPath(relative).value_or(ShaderStage::Vertex);
   return compileShader({relative, readSourceFile(relative), stage}, options);
+}
+
+// `text` as glslang gets it after one token pass's insertions (roundFloatLiterals,
+// scopeDoWhileBodies, ...) are applied.
+template <class Pass>
+std::string withInsertions(const std::string& text, Pass pass) {
+  LoweringPlan plan;
+  plan.insertions = pass(tokenizeGlsl(text));
+  return textForGlslang(plan, text);
 }
 
 inline std::string allDiagnostics(const CompiledShader& s) { return formatDiagnostics(s.diagnostics); }
