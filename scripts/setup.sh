@@ -5,11 +5,11 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git
-  glslang-dev spirv-tools spirv-headers
+  glslang-dev glslang-tools spirv-tools spirv-headers  # glslang-dev's CMake package imports glslangValidator, which glslang-tools ships
   libglm-dev libgtest-dev libgmock-dev
   libpng-dev libjpeg-dev
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
-  piglit libegl-dev libgl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri
+  piglit libegl-dev libgl-dev libgles-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri  # FindOpenGL makes OpenGL::EGL only with libopengl-dev
   valgrind  # bench/callgrind_interpreter.sh counts instructions with callgrind
 )
 
