@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package that Pipette's build, tests and benchmarks need.
-# Idempotent: packages already present are left alone. Run as root (or with sudo).
+# Installs every Debian 12 package that Pipette's build, tests and benchmarks need, and the npm
+# projects pinned by a package-lock.json. Idempotent: what is already present is left alone.
+# Run as root (or with sudo). scripts/check-dependencies.sh reads the two lists below through
+# --print-packages and --print-npm-projects, so keep them plain (one item or group per line).
 set -euo pipefail
 
 packages=(
@@ -12,6 +14,17 @@ packages=(
   piglit libegl-dev libgl-dev libgles-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri  # FindOpenGL makes OpenGL::EGL only with libopengl-dev
   valgrind  # bench/callgrind_interpreter.sh counts instructions with callgrind
 )
+
+# Folders (from the repository root) holding a package-lock.json; `npm ci` installs exactly
+# what each lock file pins. A folder listed here needs Debian's npm in `packages` above.
+npm_projects=()
+
+case "${1:-}" in
+  --print-packages) printf '%s\n' "${packages[@]}"; exit 0 ;;
+  --print-npm-projects) [ ${#npm_projects[@]} -eq 0 ] || printf '%s\n' "${npm_projects[@]}"; exit 0 ;;
+  "") ;;
+  *) echo "usage: $0 [--print-packages | --print-npm-projects]" >&2; exit 2 ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do
@@ -25,3 +38,15 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get update -q
   $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
+
+# npm ci deletes node_modules and reinstalls it, so it runs only when the lock file changed
+# since the last install (its checksum is kept beside the modules).
+root="$(cd "$(dirname "$0")/.." && pwd)"
+for project in "${npm_projects[@]}"; do
+  lock_sum="$(sha256sum "$root/$project/package-lock.json" | cut -d' ' -f1)"
+  stamp="$root/$project/node_modules/.installed-lock-sha256"
+  if [ "$(cat "$stamp" 2>/dev/null)" != "$lock_sum" ]; then
+    (cd "$root/$project" && npm ci --no-audit --no-fund)
+    mkdir -p "$(dirname "$stamp")" && echo "$lock_sum" > "$stamp"
+  fi
+done

@@ -15,3 +15,4 @@ foreach(dir interpreter frontend pipeline shader_test cli)
     add_subdirectory(${dir})
   endif()
 endforeach()
+add_subdirectory(scripts)  # scripts/check-dependencies.sh and its own test
