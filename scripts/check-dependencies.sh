@@ -9,6 +9,8 @@
 # the headers in the compiler's depfiles, the libraries on the link lines, the compiler and the
 # tools the build runs, the shared libraries the built programs load, and the programs (and
 # absolute paths) on the tests' command lines. Each is mapped to its package with `dpkg -S`.
+# Not seen: what a program opens with dlopen (Mesa's EGL and DRI drivers under pipette-bench,
+# which setup.sh lists by name) and what a test reads by a path it builds itself.
 #
 # The bare root is what `mmdebstrap --variant=apt bookworm DIR` makes (scripts/check-fresh-machine.sh):
 # the Essential:yes packages plus apt, with their Depends and Pre-Depends. Not Priority:required
@@ -317,7 +319,7 @@ judge_files() {
     {
       why = $1; path = $2; n = split(owners[path], o, ", *"); ok = 0; names = ""
       for (i = 1; i <= n; i++) { sub(/:.*/, "", o[i]); names = names (i > 1 ? ", " : "") o[i]; if (o[i] in allowed) ok = 1 }
-      if (list) printf "%-28s %s (%s)\n", (n ? names : "(no package)"), path, why
+      if (list) printf "%-28s %s (%s)\n", (n ? names : (path in link_target ? "(unpackaged link)" : "(no package)")), path, why
       # A link no package ships (update-alternatives made /usr/bin/c++) is judged by its target.
       if (n == 0) { if (!(path in link_target)) printf "%s (%s) is not from any Debian package\n", path, why >> problems }
       else if (!ok) { count[names]++; if (count[names] <= 3) example[names] = example[names] "\n    " path " (" why ")" }
