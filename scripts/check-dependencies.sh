@@ -69,8 +69,9 @@ dpkg-query -W -f='${Package}\t${db:Status-Abbrev}\t${Essential}\t${Priority}\t${
 
 # Closes a set of packages (one per line on stdin; "ESSENTIAL" stands for every Essential:yes
 # package) under Depends and Pre-Depends, as apt would install them on a bare root: of
-# "a | b" the first alternative installed here; of several installed providers of a virtual
-# package the one of highest priority (apt takes mawk, Priority:required, for "awk").
+# "a | b" always a, as apt takes it (even when this machine has b instead: a's own dependencies
+# are then unknown here and left out, which can only make the check stricter); of several
+# installed providers of a virtual package the one of highest priority (mawk for "awk").
 dependency_closure() {
   awk -F'\t' '
     function bare(s) { gsub(/\([^)]*\)/, "", s); gsub(/[ \t]/, "", s); sub(/:.*/, "", s); return s }
@@ -80,11 +81,9 @@ dependency_closure() {
       for (i = 1; i <= n; i++) if (best == "" || rank(c[i]) < rank(best)) best = c[i]
       return best
     }
-    function resolve(group,   n, i, a, alt) {
-      n = split(group, alt, "|")
-      for (i = 1; i <= n; i++) { a = bare(alt[i]); if (a in installed) return a }
-      for (i = 1; i <= n; i++) { a = bare(alt[i]); if (a in providers) return provider(a) }
-      return ""
+    function resolve(group,   alt, a) {
+      split(group, alt, "|"); a = bare(alt[1])
+      return (a in installed) ? a : (a in providers) ? provider(a) : a
     }
     function add(p) { if (p != "" && !(p in chosen)) { chosen[p] = 1; queue[++tail] = p } }
     FNR == NR {
