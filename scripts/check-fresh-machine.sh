@@ -6,7 +6,8 @@
 # Run as root on a Debian 12 host with network access to deb.debian.org. Needs mmdebstrap, a
 # host tool only this script uses (it installs it with apt-get when missing; Pipette itself never
 # needs it). The suiteA ctest reads ../shared/conformance beside the source, so that folder is
-# copied beside the clone. Takes about 10 minutes on 2 cores (the build is most of it).
+# copied beside the clone. Takes 10 to 40 minutes on 2 cores, most of it the build (40 on a
+# machine shared with other builds).
 set -euo pipefail
 
 usage() {
@@ -89,12 +90,13 @@ cleanup() {
   elif [ "$keep" = 1 ]; then
     say "kept the root: $root (chroot $root bash; delete it with rm -rf --one-file-system $root)"
   else
+    say "removing the root $root"
     rm -rf --one-file-system "$root"
   fi
   exit "$status"
 }
 trap cleanup EXIT
-trap 'exit 130' INT TERM HUP
+trap 'echo "check-fresh-machine: interrupted" >&2; exit 130' INT TERM HUP
 
 # --- the bare root ----------------------------------------------------------------------------
 

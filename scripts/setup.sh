@@ -2,7 +2,7 @@
 # Installs every Debian 12 package that Pipette's build, tests and benchmarks need, and the npm
 # projects pinned by a package-lock.json. Idempotent: what is already present is left alone.
 # Run as root (or with sudo). scripts/check-dependencies.sh reads the two lists below through
-# --print-packages and --print-npm-projects, so keep them plain (one item or group per line).
+# --print-packages and --print-npm-projects.
 set -euo pipefail
 
 packages=(

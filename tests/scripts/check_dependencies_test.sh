@@ -31,15 +31,13 @@ expect() {
   fi
 }
 
-# A package taken off the list: the check names it and one of its files. glslang-tools is what
-# glslang-dev's CMake package needs (glslangValidator); libopengl-dev what FindOpenGL needs for
-# OpenGL::EGL; libpng-dev is headers and a link library.
-expect 1 "glslang-tools, which scripts/setup.sh neither installs" /usr/bin/glslangValidator -- \
-  --build "$build" --without glslang-tools
-expect 1 "libopengl-dev, which scripts/setup.sh neither installs" /usr/lib/x86_64-linux-gnu/libOpenGL.so -- \
-  --build "$build" --without libopengl-dev
-expect 1 "libpng-dev, which scripts/setup.sh neither installs" /usr/include/libpng16/png.h -- \
-  --build "$build" --without libpng-dev
+# Packages taken off the list (in one run, to keep it light): the check names each with one of
+# its files. glslang-tools is what glslang-dev's CMake package needs (glslangValidator);
+# libopengl-dev what FindOpenGL needs for OpenGL::EGL; libpng-dev is headers and a link library.
+expect 1 "glslang-tools, which scripts/setup.sh neither installs" /usr/bin/glslangValidator \
+  "libopengl-dev, which scripts/setup.sh neither installs" /usr/lib/x86_64-linux-gnu/libOpenGL.so \
+  "libpng-dev, which scripts/setup.sh neither installs" /usr/include/libpng16/png.h -- \
+  --build "$build" --without glslang-tools --without libopengl-dev --without libpng-dev
 
 # The npm part, on a made-up tree whose setup.sh prints the lists given in PACKAGES and NPM.
 tree="$(mktemp -d "${TMPDIR:-/tmp}/check-dependencies-test.XXXXXX")"
