@@ -229,7 +229,11 @@ void ModuleDecoder::lowerFunction(const RawFunction& rf, uint32_t functionIndex)
   Module& m = d_.module();
   std::vector<uint32_t> order = structuredOrder(rf);
   d_.currentFunction = functionIndex;
-  d_.inEntryFunction = rf.id == entryId_;
+  const auto returns = std::count_if(rf.blocks.begin(), rf.blocks.end(), [](const RawBlock& b) {
+    return !b.instructions.empty() &&
+           (b.instructions.back()->op == spv::OpReturn || b.instructions.back()->op == spv::OpReturnValue);
+  });
+  d_.forwardStores = rf.id == entryId_ && returns <= 1;
   d_.blockIndexByLabel.clear();
   for (uint32_t i = 0; i < order.size(); ++i) d_.blockIndexByLabel[rf.blocks[order[i]].label] = i;
   Function& f = m.functions[functionIndex];

@@ -81,7 +81,9 @@ class Decoder {
 
   // Set per decoded function body, and per block: its first instruction in Module::instructions.
   uint32_t currentFunction = 0;
-  bool inEntryFunction = false;  // the entry point's body: it runs for every launched lane
+  // Stores may be forwarded (ops_memory.cpp): the body is the entry point's and has a single
+  // return, so no lane leaves it while others still run (discarded lanes write nothing).
+  bool forwardStores = false;
   uint32_t blockStart = 0;
   std::unordered_map<uint32_t, uint32_t> blockIndexByLabel;  // function-relative
 

@@ -36,7 +36,7 @@ class ExecState {
   bool failed = false;
   std::string error;
   uint32_t errorLine = 0;
-  uint32_t callDepth = 0;
+  uint32_t callDepth = 0;  // 0 in the entry point, +1 per function call (opFunctionCall)
   DebugHook* hook = nullptr;
 
   template <class T>

@@ -22,8 +22,16 @@ struct Activation {
   uint32_t lowestTarget = ~0u;  // lowest block any edge of the current block went to
 };
 
+// The index of the activation's function (for the debug hook: render mode never needs it).
+uint32_t functionOf(const ExecState& s, const Activation& a) {
+  return static_cast<uint32_t>(&a.f - s.module->functions.data());
+}
+
 // Moves `lanes` along one edge (target, first phi copy, copy count) and makes its phi copies.
-void takeEdge(ExecState& s, Activation& a, const uint32_t* edge, LaneMask lanes) {
+// kHooked: the run has a debug hook, which hears of the edge; render mode instantiates the
+// version without, so its terminators are unchanged.
+template <bool kHooked>
+void takeEdge(ExecState& s, Activation& a, const uint32_t* edge, LaneMask lanes, uint32_t from) {
   if (!lanes) return;
   const Module& m = *s.module;
   for (uint32_t i = 0; i < edge[2]; ++i) {
@@ -34,23 +42,26 @@ void takeEdge(ExecState& s, Activation& a, const uint32_t* edge, LaneMask lanes)
   }
   a.waiting[edge[0]] |= lanes;
   a.lowestTarget = std::min(a.lowestTarget, edge[0]);
+  if constexpr (kHooked) s.hook->onEdge(s, functionOf(s, a), from, edge[0], lanes);
 }
 
-void runTerminator(ExecState& s, Activation& a, const Instruction& t) {
+// `block` is the terminator's block (the hook's edges start there).
+template <bool kHooked>
+void runTerminator(ExecState& s, Activation& a, const Instruction& t, uint32_t block) {
   const Module& m = *s.module;
   const LaneMask lanes = s.active;
   const uint32_t* edges = m.extra.data() + t.extra;
   switch (t.opcode) {
     case spv::OpBranch:
-      takeEdge(s, a, edges, lanes);
+      takeEdge<kHooked>(s, a, edges, lanes, block);
       break;
     case spv::OpBranchConditional: {
       const uint32_t* cond = s.creg<uint32_t>(t.a);
       LaneMask taken = 0;
       for (uint32_t l = 0; l < kLanes; ++l) taken |= (cond[l] & 1u) << l;
       taken &= lanes;
-      takeEdge(s, a, edges, taken);
-      takeEdge(s, a, edges + 3, lanes & ~taken);
+      takeEdge<kHooked>(s, a, edges, taken, block);
+      takeEdge<kHooked>(s, a, edges + 3, lanes & ~taken, block);
       break;
     }
     case spv::OpSwitch: {
@@ -62,10 +73,10 @@ void runTerminator(ExecState& s, Activation& a, const Instruction& t) {
         for (uint32_t l = 0; l < kLanes; ++l)
           if (selector[l] == e[0]) hit |= 1u << l;
         hit &= remaining;
-        takeEdge(s, a, e + 1, hit);
+        takeEdge<kHooked>(s, a, e + 1, hit, block);
         remaining &= ~hit;
       }
-      takeEdge(s, a, edges, remaining);  // default
+      takeEdge<kHooked>(s, a, edges, remaining, block);  // default
       break;
     }
     case spv::OpReturnValue:
@@ -76,6 +87,7 @@ void runTerminator(ExecState& s, Activation& a, const Instruction& t) {
     case spv::OpTerminateInvocation:
       s.alive &= ~lanes;
       s.running &= ~lanes;
+      if constexpr (kHooked) s.hook->onKill(s, functionOf(s, a), lanes);
       break;
     default:  // OpReturn, OpUnreachable
       s.running &= ~lanes;
@@ -83,16 +95,27 @@ void runTerminator(ExecState& s, Activation& a, const Instruction& t) {
   }
 }
 
-void runBody(ExecState& s, const Instruction* in, const Instruction* end) {
-  if (!s.hook) {
-    for (; in != end; ++in) in->handler(s, *in);
-    return;
-  }
-  for (; in != end && !s.failed; ++in) {
-    s.hook->beforeInstruction(s, *in, s.callDepth);
+// One block for the lanes in s.active, with the debug hook told of everything that happens
+// (render mode runs the same without, in executeFunction). A function's entry block runs
+// exactly once per call (SPIR-V forbids branches to it), which is where the hook hears of the
+// call; the call is over when no lane of it is left running after a terminator.
+[[gnu::noinline]] void runBlockHooked(ExecState& s, Activation& a, uint32_t block,
+                                      const Instruction* in, const Instruction* terminator) {
+  DebugHook& hook = *s.hook;
+  const uint32_t depth = s.callDepth, function = functionOf(s, a);
+  if (block == 0) hook.onCall(s, function, s.active, depth);
+  hook.onBlockEnter(s, function, block, s.active, depth);
+  for (; in != terminator && !s.failed; ++in) {
+    hook.beforeInstruction(s, *in, depth);
     in->handler(s, *in);
-    s.hook->afterInstruction(s, *in, s.callDepth);
+    hook.afterInstruction(s, *in, depth);
   }
+  if (s.failed) return;
+  a.lowestTarget = ~0u;
+  hook.beforeInstruction(s, *terminator, depth);
+  runTerminator<true>(s, a, *terminator, block);
+  hook.afterInstruction(s, *terminator, depth);
+  if (!s.running) hook.onReturn(s, function, depth);
 }
 
 }  // namespace
@@ -105,7 +128,6 @@ void executeFunction(ExecState& s, uint32_t functionIndex, LaneMask lanes) {
   std::fill(a.waiting, a.waiting + f.blockCount, LaneMask(0));
   a.waiting[0] = lanes;
   s.running = lanes;
-  ++s.callDepth;
   uint32_t next = 0;
   while (s.running && !s.failed) {
     // Lanes killed inside a callee still sit in their block's mask: they no longer run.
@@ -123,10 +145,15 @@ void executeFunction(ExecState& s, uint32_t functionIndex, LaneMask lanes) {
         break;
       }
       s.setActive(mask);
-      runBody(s, first, terminator);
-      if (s.failed) break;
-      a.lowestTarget = ~0u;
-      runTerminator(s, a, *terminator);
+      if (!s.hook) {
+        for (const Instruction* in = first; in != terminator; ++in) in->handler(s, *in);
+        if (s.failed) break;
+        a.lowestTarget = ~0u;
+        runTerminator<false>(s, a, *terminator, next);
+      } else {
+        runBlockHooked(s, a, next, first, terminator);
+        if (s.failed) break;
+      }
     }
     // The next block is the lowest one any lane waits at: a target of this block, or a block
     // after this one (every block before it was empty when it ran).
@@ -140,7 +167,6 @@ void executeFunction(ExecState& s, uint32_t functionIndex, LaneMask lanes) {
       break;
     }
   }
-  --s.callDepth;
   s.running = callerRunning & s.alive;
   s.setActive(callerActive & s.alive);
 }

@@ -23,7 +23,9 @@ void opFunctionCall(ExecState& s, const Instruction& in) {
       for (uint32_t w = 0; w < e[i + 2] * kLanes; ++w) param[w] = src[w];
     }
   }
+  ++s.callDepth;
   executeFunction(s, in.a, s.active);
+  --s.callDepth;
   const Function& f = m.functions[in.a];
   if (f.returnWords && in.n) copyLanes(s, in.result, f.returnReg, f.returnWords);
 }

@@ -99,12 +99,13 @@ void lowerLoad(Decoder& d, const RawInstruction& ri) {
 // is %v's only use, lets that instruction write %var's words itself. Only for composite
 // construction (vec4(color, 1.0) into an output, the commonest store): it reads only its
 // pieces, which must not overlap the variable, and its copies honour divergence as the
-// store's masked copy does. Only in the entry point, though: where no lane has diverged a
-// copy writes every lane, which in a function called by some lanes would overwrite the
-// others' variables (registers do not matter: those lanes never read the callee's again).
+// store's masked copy does. Only in an entry point with one return, though: where no lane has
+// diverged a copy writes every lane, which in a function called by some lanes, or after some
+// lanes returned early from main, would overwrite the others' variables (registers do not
+// matter: those lanes never read the callee's again).
 bool forwardIntoStore(Decoder& d, uint32_t valueId, uint32_t valueReg, uint32_t target, uint32_t words) {
   Module& m = d.module();
-  if (!d.inEntryFunction) return false;
+  if (!d.forwardStores) return false;
   if (valueId >= d.uses.size() || d.uses[valueId] != 1) return false;
   if (m.instructions.size() <= d.blockStart) return false;  // nothing before it in this block
   Instruction& last = m.instructions.back();
@@ -114,6 +115,7 @@ bool forwardIntoStore(Decoder& d, uint32_t valueId, uint32_t valueReg, uint32_t 
   for (uint32_t i = 0; i < last.extraCount; i += 2)
     if (pieces[i] < end && target < pieces[i] + pieces[i + 1] * uint32_t(kLanes)) return false;
   last.result = target;
+  m.regOf[valueId] = target;  // the value now lives in the variable (debugger, traces)
   return true;
 }
 

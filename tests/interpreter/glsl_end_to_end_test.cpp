@@ -215,6 +215,36 @@ TEST_P(EndToEnd, DivergentControlFlowMatchesHost) {
   }
 }
 
+// Lanes that return early from main keep the output they wrote: a later store by the other
+// lanes (forwarded into the output's words when the value is built right before it) must not
+// reach them, even though every lane still running takes part in it.
+TEST_P(EndToEnd, EarlyReturnFromMainKeepsTheOutput) {
+  Program p = build(R"(#version 330 core
+in float vX;
+out vec4 fragColor;
+void main() {
+  if (vX < 5.0) {
+    fragColor = vec4(1.0, 2.0, 3.0, 4.0);
+    return;
+  }
+  fragColor = vec4(vX, vX, 0.0, 1.0);
+}
+)", ShaderStage::Fragment, GetParam());
+  ASSERT_TRUE(p.module);
+  interp::StageRunner runner(p.module);
+  runner.resize(32);
+  for (uint32_t i = 0; i < 32; ++i) {
+    float x = float(i);
+    ASSERT_TRUE(runner.setInput("vX", i, std::span<const float>(&x, 1)));
+  }
+  ASSERT_TRUE(runner.run().ok);
+  for (uint32_t i = 0; i < 32; ++i) {
+    std::vector<float> expected = i < 5 ? std::vector<float>{1, 2, 3, 4}
+                                        : std::vector<float>{float(i), float(i), 0, 1};
+    EXPECT_EQ(runner.output("fragColor", i), expected) << "invocation " << i;
+  }
+}
+
 TEST_P(EndToEnd, ArraysOfStructsOfArraysWithDynamicIndices) {
   Program p = build(R"(#version 330 core
 struct Light { vec3 color; float weights[3]; };
