@@ -57,6 +57,8 @@ Instruction& Decoder::emit(const RawInstruction& ri, Handler h, uint32_t result)
   spv::HasResultAndType(ri.op, &hasResult, &hasType);
   if (hasResult) in.resultId = ri.operand(hasType ? 2 : 1);
   m_.instructions.push_back(in);
+  const bool fromBinary = !raw.empty() && &ri >= raw.data() && &ri < raw.data() + raw.size();
+  origins.push_back({fromBinary ? static_cast<uint32_t>(&ri - raw.data()) : ~0u, currentFunction, currentBlock});
   return m_.instructions.back();
 }
 
@@ -291,6 +293,7 @@ DecodeResult ModuleDecoder::run(std::span<const uint32_t> words) {
       d_.refuse(RawInstruction{}, "the module has no vertex or fragment entry point");
     for (size_t i = 0; i < firstFunction && !d_.failed(); ++i)
       if (raw_[i].op == spv::OpVariable) decodeGlobalVariable(raw_[i]);
+    d_.raw = raw_;
     if (!d_.failed()) {
       countUses(std::span<const RawInstruction>(raw_).subspan(firstFunction), words[3]);
       decodeFunctions(std::span<const RawInstruction>(raw_).subspan(firstFunction));
@@ -310,6 +313,7 @@ DecodeResult ModuleDecoder::run(std::span<const uint32_t> words) {
                                       " KiB per invocation (very large arrays?); Pipette's limit is " +
                                       std::to_string((kMaxRegisterBytes / kLanes) >> 10) + " KiB");
   }
+  if (!d_.failed()) buildDebugInfo();
   if (d_.failed()) {
     result.error = d_.error();
   } else {

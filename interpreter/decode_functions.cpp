@@ -241,6 +241,7 @@ void ModuleDecoder::lowerFunction(const RawFunction& rf, uint32_t functionIndex)
   f.blockCount = static_cast<uint32_t>(order.size());
   for (uint32_t b : order) {
     const RawBlock& rb = rf.blocks[b];
+    d_.currentBlock = static_cast<uint32_t>(m.blocks.size()) - f.firstBlock;
     Block block;
     block.labelId = rb.label;
     block.firstInstruction = static_cast<uint32_t>(m.instructions.size());

@@ -70,6 +70,9 @@ class ModuleDecoder {
   uint32_t edgeCopies(uint32_t fromLabel, uint32_t toLabel);
   void checkRecursion();
 
+  // decode_debug_info.cpp
+  void buildDebugInfo();
+
   std::unique_ptr<Module> module_;
   Decoder d_;
   std::vector<RawInstruction> raw_;

@@ -43,6 +43,7 @@ class Decoder {
 
   // Pointers whose target is known when decoding: variables and constant access chains.
   std::optional<uint32_t> staticPointer(uint32_t id) const;
+  const std::unordered_map<uint32_t, uint32_t>& staticPointers() const { return staticPtr_; }
   void setStaticPointer(uint32_t id, uint32_t offset) { staticPtr_[id] = offset; }
   // A pointer's pointee type id.
   uint32_t pointeeType(uint32_t pointerId) const {
@@ -81,11 +82,18 @@ class Decoder {
 
   // Set per decoded function body, and per block: its first instruction in Module::instructions.
   uint32_t currentFunction = 0;
+  uint32_t currentBlock = 0;  // function-relative index of the block being lowered
   // Stores may be forwarded (ops_memory.cpp): the body is the entry point's and has a single
   // return, so no lane leaves it while others still run (discarded lanes write nothing).
   bool forwardStores = false;
   uint32_t blockStart = 0;
   std::unordered_map<uint32_t, uint32_t> blockIndexByLabel;  // function-relative
+
+  // For the debug side table: the raw instructions being decoded, and for each emitted
+  // Instruction the raw instruction it came from (an index into them), its function and block.
+  std::span<const RawInstruction> raw;
+  struct Origin { uint32_t raw, function, block; };
+  std::vector<Origin> origins;  // parallel to Module::instructions
 
  private:
   Module& m_;

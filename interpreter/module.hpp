@@ -85,6 +85,8 @@ struct ImageVariable {
   uint32_t typeId = 0;
 };
 
+namespace debug { class DebugInfo; }  // interpreter/debug/debug_info.hpp
+
 struct Instruction;
 class ExecState;
 using Handler = void (*)(ExecState&, const Instruction&);
@@ -170,6 +172,10 @@ class Module {
   // Reset before every run, so no value leaks from one batch to the next (decision 7):
   // outputs and function-local memory to zero, private variables to their initializers.
   std::vector<Init> perRunInit;
+
+  // What the debugger needs from the decoder: variables, their types and registers, each
+  // instruction's function, block, operands and memory access, the line table.
+  std::shared_ptr<const debug::DebugInfo> debugInfo;
 
   bool writesFragDepth = false;
   bool usesDiscard = false;

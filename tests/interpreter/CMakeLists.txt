@@ -7,3 +7,6 @@ pipette_add_test(interpreter_tests
 pipette_add_test(interpreter_glsl_tests
   SOURCES glsl_end_to_end_test.cpp sampler_structs_test.cpp
   LIBS pipette_interpreter pipette_frontend glm::glm)
+
+# The debugger's engine side: the debug side table, the trace recorder, values, expressions.
+add_subdirectory(debug)
