@@ -24,7 +24,9 @@ file(GLOB INTERPRETER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
 add_library(pipette_interpreter STATIC ${INTERPRETER_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/opcode_names.cpp)
 # Handlers view the register file as float, int and uint words alike.
 target_compile_options(pipette_interpreter PRIVATE -fno-strict-aliasing)
-target_link_libraries(pipette_interpreter PUBLIC Threads::Threads)
+# The debugger's values and traces are JSON (interpreter/debug/glsl_value.hpp).
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(pipette_interpreter PUBLIC Threads::Threads nlohmann_json::nlohmann_json)
 # With AVX2, transcendental functions run 8 lanes a call in glibc's libmvec.
 if(PIPETTE_AVX2)
   target_compile_definitions(pipette_interpreter PRIVATE PIPETTE_USE_LIBMVEC)

@@ -60,6 +60,7 @@ class DebugInfoBuilder {
 
   std::shared_ptr<DebugInfo> build() {
     info_->functions.resize(m_.functions.size());
+    info_->memberNames = d_.memberNames;
     size_t firstFunction = 0;
     while (firstFunction < d_.raw.size() && d_.raw[firstFunction].op != spv::OpFunction) ++firstFunction;
     for (size_t i = 0; i < firstFunction; ++i)
@@ -183,6 +184,7 @@ void DebugInfoBuilder::walkFunctions(size_t firstFunction) {
       debug::FunctionInfo& fi = info_->functions[function];
       fi.name = f.name.substr(0, f.name.find('('));
       fi.declarationLine = ri.sourceLine;
+      fi.returnType = typeOf(ri.operand(1));
       blockOfLabel.clear();
       for (uint32_t b = 0; b < f.blockCount; ++b) blockOfLabel[m_.blocks[f.firstBlock + b].labelId] = b;
       refs.clear();

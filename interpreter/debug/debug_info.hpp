@@ -66,6 +66,7 @@ struct InstructionInfo {
 
 struct FunctionInfo {
   std::string name;             // GLSL name: "shade" (not glslang's "shade(vf3;")
+  GlslType returnType;          // Kind::Void for a void function
   uint32_t declarationLine = 0; // Module::lines index of the definition
   std::vector<uint32_t> parameters;  // variable indices, in order
   std::vector<uint32_t> locals;      // variable indices
@@ -87,6 +88,9 @@ class DebugInfo {
   std::vector<InstructionInfo> instructions;      // parallel to Module::instructions
   std::vector<uint32_t> operands;                 // operand ids, see InstructionInfo
   std::unordered_map<uint32_t, uint32_t> variableOfId;  // SPIR-V id -> variable index
+  // Struct member names by (struct type id << 32 | member index), from OpMemberName.
+  std::unordered_map<uint64_t, std::string> memberNames;
+  GlslType typeOf(const Module& m, uint32_t typeId) const { return glslTypeOf(m, typeId, memberNames); }
   // SSA values that are loads of (part of) a variable: id -> (variable, word offset, words).
   struct LoadSource { uint32_t variable, offset, words; };
   std::unordered_map<uint32_t, LoadSource> loadedFrom;

@@ -8,7 +8,9 @@
 
 #include "frontend/glsl_compiler.hpp"
 #include "interpreter/debug/debug_info.hpp"
+#include "interpreter/debug/recording.hpp"
 #include "interpreter/module.hpp"
+#include "interpreter/stage_runner.hpp"
 
 namespace pipette::test {
 
@@ -28,5 +30,21 @@ std::vector<const interp::debug::Variable*> variablesNamed(const interp::debug::
                                                            std::string_view name);
 // The source line number (1-based) of a Module::lines index.
 uint32_t lineNumber(const interp::Module& m, uint32_t lineIndex);
+
+// Runs `runner` (its inputs set, at most one batch of invocations) with a TraceRecorder on
+// `lane`, and checks what every recording must satisfy: the run succeeded, the recorded
+// changes add up to the registers' final words, and each output's final value is the one
+// the runner read out of the batch (exactness by construction).
+interp::debug::Recording recordRun(const DebugProgram& p, interp::StageRunner& runner, uint32_t lane);
+
+// Steps and changes as text, for readable expectations.
+std::string stepText(const interp::debug::LaneRecording& r, uint32_t step);  // "12 Statement d0"
+std::string changeText(const interp::debug::LaneRecording& r, const interp::debug::Change& c);
+std::vector<std::string> changesAt(const interp::debug::LaneRecording& r, uint32_t step);
+// Every change of the run, in order, skipping the compiler's temporaries.
+std::vector<std::string> allChanges(const interp::debug::LaneRecording& r);
+// The first Statement step on source line `line`, or steps.size().
+uint32_t firstStepAt(const interp::debug::LaneRecording& r, uint32_t line);
+int32_t variableIndex(const interp::debug::DebugInfo& info, std::string_view name);
 
 }  // namespace pipette::test
