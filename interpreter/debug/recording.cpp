@@ -89,12 +89,14 @@ std::optional<Value> LaneRecording::returnValue(const Step& s) const {
 std::vector<HistoryEntry> LaneRecording::history(uint32_t variable) const {
   std::vector<HistoryEntry> out;
   const Variable& v = debugInfo().variables[variable];
-  // The changes of `storage` in [from, to) that touch words [base, base + v's size).
+  // The changes of `storage` in [from, to) that touch words [base, base + v's size), each with
+  // the value after it (applied one by one, so a long loop's history costs one pass).
   auto collect = [&](uint32_t storage, uint32_t base, uint64_t from, uint64_t to) {
+    std::vector<uint32_t> all = storageWords(storage, 0);
     for (uint32_t index : changesOf_[storage]) {
       const Change& c = changes[index];
+      std::copy_n(words.begin() + c.after, c.words, all.begin() + c.offset);
       if (c.time < from || c.time >= to || c.offset + c.words <= base || c.offset >= base + v.type.words) continue;
-      std::vector<uint32_t> all = storageWords(storage, c.time + 1);
       out.push_back({stepAtTime(c.time), index,
                      Value{v.type, std::vector<uint32_t>(all.begin() + base, all.begin() + base + v.type.words)}});
     }
