@@ -43,7 +43,6 @@ class Decoder {
 
   // Pointers whose target is known when decoding: variables and constant access chains.
   std::optional<uint32_t> staticPointer(uint32_t id) const;
-  const std::unordered_map<uint32_t, uint32_t>& staticPointers() const { return staticPtr_; }
   void setStaticPointer(uint32_t id, uint32_t offset) { staticPtr_[id] = offset; }
   // A pointer's pointee type id.
   uint32_t pointeeType(uint32_t pointerId) const {

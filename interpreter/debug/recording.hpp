@@ -100,7 +100,9 @@ struct DerivativeNote {  // a derivative (or implicit-LOD sample) while quad lan
 };
 struct LineCount { uint32_t file, line, count; };
 
-enum class Outcome : uint8_t { Running, Returned, Discarded, Failed };
+// How a lane's run ended. NotRun: the batch did not launch it (a quad at the edge of a
+// StageRunner's invocations; the renderer launches whole quads, helpers included).
+enum class Outcome : uint8_t { Running, Returned, Discarded, Failed, NotRun };
 
 struct HistoryEntry {  // one value a variable took
   uint32_t step;       // the step whose change set it

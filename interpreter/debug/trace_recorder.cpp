@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <tuple>
 #include <spirv/unified1/spirv.hpp>
 
 #include "interpreter/debug/glsl_builtins.hpp"
@@ -139,8 +140,10 @@ void TraceRecorder::endRun(const ExecState& s) {
     LaneState& l = *lp;
     LaneRecording& r = *l.rec;
     snapshot(s, l, r.final_);
-    if (r.outcome == Outcome::Running) r.outcome = Outcome::Returned;
-    if (r.outcome == Outcome::Discarded) continue;  // its registers may be reused by others
+    if (r.outcome == Outcome::Running) r.outcome = r.steps.empty() ? Outcome::NotRun : Outcome::Returned;
+    // A discarded lane's registers, or those of a lane never launched, may take writes made
+    // for every lane (SSA values, composites built in place): they are not its values.
+    if (r.outcome != Outcome::Returned) continue;
     const uint64_t end = std::numeric_limits<uint64_t>::max();
     for (uint32_t v = 0; v < info_.variables.size(); ++v) {
       if (r.initialOffset_[v] == ~0u) continue;
@@ -155,7 +158,8 @@ void TraceRecorder::endRun(const ExecState& s) {
 Recording TraceRecorder::finish(const RunResult& result) {
   recording_.result = result;
   for (LaneRecording& r : recording_.lanes)
-    if (r.outcome == Outcome::Running) r.outcome = result.ok ? Outcome::Returned : Outcome::Failed;
+    if (r.outcome == Outcome::Running)
+      r.outcome = r.steps.empty() ? Outcome::NotRun : result.ok ? Outcome::Returned : Outcome::Failed;
   return std::move(recording_);
 }
 
@@ -288,6 +292,17 @@ void TraceRecorder::afterInstruction(const ExecState& s, const Instruction& in, 
   if (in.opcode == spv::OpBranchConditional || in.opcode == spv::OpSwitch) noteBranch(s, in, k);
 }
 
+// How the running code names words [word, word + words) of variable `storage`: through a
+// pointer parameter of the current call that points at them, or as the variable itself; and
+// the words' offset within that.
+std::pair<uint32_t, uint32_t> TraceRecorder::viewOf(const LaneState& l, uint32_t storage, uint32_t word,
+                                                    uint32_t words) const {
+  for (const CallFrame::Alias& a : l.rec->frames[l.frameStack.back()].aliases)
+    if (a.storage == storage && word >= a.offset && word + words <= a.offset + info_.variables[a.parameter].type.words)
+      return {a.parameter, word - a.offset};
+  return {storage, word};
+}
+
 // The variable words the instruction is about to write for this lane, named as the running
 // function names them (through a pointer parameter if it points there), and their old value.
 void TraceRecorder::prepareWrite(LaneState& l, const ExecState& s, uint32_t instruction) {
@@ -299,13 +314,7 @@ void TraceRecorder::prepareWrite(LaneState& l, const ExecState& s, uint32_t inst
   if (!target) return;
   LaneState::PendingWrite& p = l.write;
   p.storage = uint32_t(info_.indexOf(target));
-  p.variable = p.storage;
-  p.viewOffset = word;
-  for (const CallFrame::Alias& a : l.rec->frames[l.frameStack.back()].aliases)
-    if (a.storage == p.storage && word >= a.offset && word + w.words <= a.offset + info_.variables[a.parameter].type.words) {
-      p.variable = a.parameter;
-      p.viewOffset = word - a.offset;
-    }
+  std::tie(p.variable, p.viewOffset) = viewOf(l, p.storage, word, w.words);
   p.path = pathOf(info_.variables[p.variable].type, p.viewOffset, w.words);
   p.offset = word - p.viewOffset + p.path.offset;  // the part's words, widened to whole members
   p.words = p.path.words;
@@ -359,12 +368,8 @@ void TraceRecorder::checkRead(LaneState& l, const ExecState& s, uint32_t instruc
   const uint32_t count = uint32_t(std::find(unset, end, uint8_t(1)) - unset);
   l.unsetReported[v] = 1;
   UnsetRead u{uint32_t(r.steps.size() - 1), instruction, v, ""};
-  uint32_t viewOffset = unsetWord;
-  for (const CallFrame::Alias& a : r.frames[l.frameStack.back()].aliases)
-    if (a.storage == v && unsetWord >= a.offset && unsetWord < a.offset + info_.variables[a.parameter].type.words) {
-      u.variable = a.parameter;
-      viewOffset = unsetWord - a.offset;
-    }
+  uint32_t viewOffset = 0;
+  std::tie(u.variable, viewOffset) = viewOf(l, v, unsetWord, count);
   const TypePath path = pathOf(info_.variables[u.variable].type, viewOffset, count);
   u.path = path.path;
   // Some components of a vector: name them as a swizzle (part.yz).

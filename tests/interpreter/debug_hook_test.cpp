@@ -76,9 +76,13 @@ class EventLog : public interp::DebugHook {
   }
 };
 
-void setLaneInputs(interp::Batch& batch, const interp::Module& m) {
-  const interp::InterfaceVariable* in0 = m.findInput("in0");
+// Runs `m` for `lanes` with in0.x = lane index and the log attached.
+void runLogged(const std::shared_ptr<const interp::Module>& m, interp::Batch& batch, EventLog& log,
+               interp::LaneMask lanes = interp::kAllLanes) {
+  batch.setDebugHook(&log);
+  const interp::InterfaceVariable* in0 = m->findInput("in0");
   for (uint32_t l = 0; l < interp::kLanes; ++l) batch.floats(in0->memoryOffset)[l] = float(l);
+  ASSERT_TRUE(batch.run(lanes).ok);
 }
 
 TEST(DebugHook, SeesEveryInstructionWithItsLanesAndValues) {
@@ -103,9 +107,7 @@ TEST(DebugHook, SeesEveryInstructionWithItsLanesAndValues) {
 
   interp::Batch batch(m);
   EventLog hook;
-  batch.setDebugHook(&hook);
-  setLaneInputs(batch, *m);
-  ASSERT_TRUE(batch.run(interp::kAllLanes).ok);
+  runLogged(m, batch, hook);
   EXPECT_EQ(hook.before, hook.after);
   // The multiply ran only for lanes 0..4, and computed 2x there.
   bool sawMultiply = false;
@@ -144,9 +146,7 @@ TEST(DebugHook, SeesBranchesKillsStoresAndTheReturn) {
   ASSERT_TRUE(m) << error;
   interp::Batch batch(m);
   EventLog hook;
-  batch.setDebugHook(&hook);
-  setLaneInputs(batch, *m);
-  ASSERT_TRUE(batch.run(interp::kAllLanes).ok);
+  runLogged(m, batch, hook);
   const std::vector<std::string> expected = {
       "call f0 d0 mffffffff", "block 0 mffffffff",
       "op OpFOrdLessThan d0 mffffffff", "op OpBranchConditional d0 mffffffff",
@@ -179,9 +179,7 @@ TEST(DebugHook, CallsAreOneDeeperThanTheEntryPoint) {
   ASSERT_TRUE(m) << error;
   interp::Batch batch(m);
   EventLog hook;
-  batch.setDebugHook(&hook);
-  setLaneInputs(batch, *m);
-  ASSERT_TRUE(batch.run(0xFu).ok);
+  runLogged(m, batch, hook, 0xFu);
   std::vector<std::string> calls;
   for (const std::string& e : hook.events)
     if (e.rfind("call", 0) == 0 || e.rfind("return", 0) == 0 || e.find("OpFMul") != std::string::npos ||

@@ -12,36 +12,12 @@
 #include "frontend/glsl_compiler.hpp"
 #include "frontend/uniform_data.hpp"
 #include "interpreter/stage_runner.hpp"
+#include "tests/interpreter/glsl_program.hpp"
 
 namespace pipette::test {
 namespace {
 
 using frontend::ShaderStage;
-
-struct Program {
-  frontend::CompiledShader compiled;
-  std::shared_ptr<const interp::Module> module;
-};
-
-Program build(const std::string& source, ShaderStage stage, bool optimize,
-              const std::string& path = "") {
-  Program p;
-  frontend::CompileOptions options;
-  options.optimize = optimize;
-  std::string name = path.empty() ? (stage == ShaderStage::Vertex ? "t.vert" : "t.frag") : path;
-  p.compiled = frontend::compileShader({name, source, stage}, options);
-  EXPECT_TRUE(p.compiled.ok) << frontend::formatDiagnostics(p.compiled.diagnostics);
-  if (!p.compiled.ok) return p;
-  interp::DecodeResult r = interp::decodeModule(p.compiled.spirv);
-  EXPECT_FALSE(r.error) << (r.error ? r.error->message : "");
-  p.module = r.module;
-  return p;
-}
-
-void bindUniforms(interp::StageRunner& runner, const frontend::UniformData& data) {
-  runner.bindBuffer(data.set(), data.binding(),
-                    std::as_bytes(std::span<const uint8_t>(data.bytes())));
-}
 
 class EndToEnd : public ::testing::TestWithParam<bool> {};
 INSTANTIATE_TEST_SUITE_P(Unoptimized_Optimized, EndToEnd, ::testing::Values(false, true));
@@ -66,7 +42,7 @@ void main() {
 )";
 
 TEST_P(EndToEnd, BlinnPhongMatchesHost) {
-  Program p = build(kBlinnPhong, ShaderStage::Fragment, GetParam());
+  GlslProgram p = compileGlsl(kBlinnPhong, ShaderStage::Fragment, GetParam());
   ASSERT_TRUE(p.module);
   frontend::UniformData u(p.compiled.reflection);
   glm::vec3 lightDir(0.3f, 0.8f, 0.5f), lightColor(1.0f, 0.9f, 0.8f), ambient(0.05f, 0.05f, 0.1f);
@@ -103,7 +79,7 @@ TEST_P(EndToEnd, BlinnPhongMatchesHost) {
 }
 
 TEST_P(EndToEnd, VertexTransformMatchesGlm) {
-  Program p = build(R"(#version 330 core
+  GlslProgram p = compileGlsl(R"(#version 330 core
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;
 uniform mat4 uModelView;
@@ -145,37 +121,7 @@ void main() {
   }
 }
 
-// Control flow that diverges per invocation: a loop with break and continue whose trip count
-// depends on the input, a switch with fall-through, an early return from a function with
-// out parameters, and discard.
-const char* kControlFlow = R"(#version 330 core
-in float vX;
-out vec4 fragColor;
-void classify(in int n, out int kind, inout float acc) {
-  kind = 0;
-  if (n < 0) { kind = -1; return; }
-  for (int i = 0; i < 100; ++i) {
-    if (i >= n) break;
-    if (i % 3 == 1) continue;
-    acc += float(i);
-  }
-  switch (n % 4) {
-    case 0: kind = 10;
-    case 1: kind += 1; break;
-    case 2: kind = 20; break;
-    default: kind = 30;
-  }
-}
-void main() {
-  int n = int(vX);
-  if (n == 13) discard;
-  int kind;
-  float acc = 0.5;
-  classify(n, kind, acc);
-  fragColor = vec4(float(kind), acc, float(n), 1.0);
-}
-)";
-
+// The control flow of kControlFlowShader (glsl_program.hpp) on the host.
 void classifyOnHost(int n, int& kind, float& acc) {
   kind = 0;
   if (n < 0) { kind = -1; return; }
@@ -193,7 +139,7 @@ void classifyOnHost(int n, int& kind, float& acc) {
 }
 
 TEST_P(EndToEnd, DivergentControlFlowMatchesHost) {
-  Program p = build(kControlFlow, ShaderStage::Fragment, GetParam());
+  GlslProgram p = compileGlsl(kControlFlowShader, ShaderStage::Fragment, GetParam());
   ASSERT_TRUE(p.module);
   interp::StageRunner runner(p.module);
   runner.resize(48);
@@ -219,7 +165,7 @@ TEST_P(EndToEnd, DivergentControlFlowMatchesHost) {
 // lanes (forwarded into the output's words when the value is built right before it) must not
 // reach them, even though every lane still running takes part in it.
 TEST_P(EndToEnd, EarlyReturnFromMainKeepsTheOutput) {
-  Program p = build(R"(#version 330 core
+  GlslProgram p = compileGlsl(R"(#version 330 core
 in float vX;
 out vec4 fragColor;
 void main() {
@@ -246,7 +192,7 @@ void main() {
 }
 
 TEST_P(EndToEnd, ArraysOfStructsOfArraysWithDynamicIndices) {
-  Program p = build(R"(#version 330 core
+  GlslProgram p = compileGlsl(R"(#version 330 core
 struct Light { vec3 color; float weights[3]; };
 uniform Light uLights[4];
 flat in int vIndex;
@@ -293,7 +239,7 @@ void main() {
 }
 
 TEST_P(EndToEnd, IntegerAndBitOperations) {
-  Program p = build(R"(#version 400 core
+  GlslProgram p = compileGlsl(R"(#version 400 core
 flat in ivec2 vA;
 flat in uvec2 vB;
 out vec4 fragColor;
@@ -329,7 +275,7 @@ void main() {
 }
 
 TEST_P(EndToEnd, LegacyShaderWithFixedFunctionMatrix) {
-  Program p = build(R"(#version 110
+  GlslProgram p = compileGlsl(R"(#version 110
 varying vec4 color;
 void main() {
   color = gl_Color * 0.5;
@@ -372,7 +318,7 @@ void main() {
 }
 
 TEST(EndToEndBudget, RunawayLoopNamesTheStudentsLine) {
-  Program p = build(R"(#version 330 core
+  GlslProgram p = compileGlsl(R"(#version 330 core
 uniform float uLimit;
 out vec4 fragColor;
 void main() {

@@ -12,6 +12,7 @@
 #include "frontend/glsl_compiler.hpp"
 #include "frontend/uniform_data.hpp"
 #include "interpreter/stage_runner.hpp"
+#include "tests/interpreter/glsl_program.hpp"
 
 namespace pipette::test {
 namespace {
@@ -35,22 +36,6 @@ class SolidImage : public interp::SampledImage {
  private:
   Color color_;
 };
-
-struct Program {
-  frontend::CompiledShader compiled;
-  std::shared_ptr<const interp::Module> module;
-};
-
-Program build(const std::string& source, bool optimize) {
-  Program p;
-  p.compiled = frontend::compileShader({"t.frag", source, frontend::ShaderStage::Fragment}, {optimize, true});
-  EXPECT_TRUE(p.compiled.ok) << frontend::formatDiagnostics(p.compiled.diagnostics);
-  if (!p.compiled.ok) return p;
-  interp::DecodeResult r = interp::decodeModule(p.compiled.spirv);
-  EXPECT_FALSE(r.error) << (r.error ? r.error->message : "");
-  p.module = r.module;
-  return p;
-}
 
 // Binds images[name] to the sampler (or sampler-array element, "name[i]") reflection calls name.
 void bindByName(interp::StageRunner& runner, const frontend::Reflection& r,
@@ -83,7 +68,7 @@ void main() { color = pickOuter(o, vIndex & 1) + pick(arr[vIndex]); }
 )";
 
 TEST_P(SamplerStructs, EachLaneSamplesTheTextureItsStructHolds) {
-  Program p = build(kShader, GetParam());
+  GlslProgram p = compileGlsl(kShader, frontend::ShaderStage::Fragment, GetParam());
   ASSERT_TRUE(p.module);
   const std::vector<Color> colors = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}, {1, 1, 1, 1}};
   std::vector<SolidImage> images(colors.begin(), colors.end());
@@ -97,7 +82,7 @@ TEST_P(SamplerStructs, EachLaneSamplesTheTextureItsStructHolds) {
   for (int i = 0; i < 2; ++i) setFloat(data, "o.layers[" + std::to_string(i) + "].f", {innerF[i]});
   for (int i = 0; i < 3; ++i) setFloat(data, "arr[" + std::to_string(i) + "].f", {arrF[i]});
   interp::StageRunner runner(p.module);
-  runner.bindBuffer(data.set(), data.binding(), std::as_bytes(std::span<const uint8_t>(data.bytes())));
+  bindUniforms(runner, data);
   bindByName(runner, p.compiled.reflection, byName);
   runner.resize(12);
   for (uint32_t i = 0; i < 12; ++i) {
@@ -119,7 +104,7 @@ TEST_P(SamplerStructs, EachLaneSamplesTheTextureItsStructHolds) {
 // The decoder gives each sampler the binding reflection lists for it (the two number them
 // independently, so this is the contract the pipeline relies on).
 TEST_P(SamplerStructs, DecoderAndReflectionAgreeOnBindings) {
-  Program p = build(kShader, GetParam());
+  GlslProgram p = compileGlsl(kShader, frontend::ShaderStage::Fragment, GetParam());
   ASSERT_TRUE(p.module);
   size_t found = 0;
   for (const frontend::SamplerBinding& s : p.compiled.reflection.samplers)
@@ -135,21 +120,21 @@ TEST_P(SamplerStructs, DecoderAndReflectionAgreeOnBindings) {
 // A struct returned by value is loaded whole and its sampler extracted (OpCompositeExtract);
 // a sampler no texture is bound to reads (0, 0, 0, 1), as in OpenGL.
 TEST_P(SamplerStructs, StructReturnedByValueKeepsItsSampler) {
-  Program p = build(R"(#version 330
+  GlslProgram p = compileGlsl(R"(#version 330
 struct S { float scale; sampler2D tex; };
 uniform S u[2];
 flat in int vIndex;
 out vec4 color;
 S get(int i) { return u[i]; }
 void main() { color = texture(get(vIndex).tex, vec2(0.5)) * get(vIndex).scale; }
-)", GetParam());
+)", frontend::ShaderStage::Fragment, GetParam());
   ASSERT_TRUE(p.module);
   SolidImage red({1, 0, 0, 1});
   frontend::UniformData data(p.compiled.reflection);
   setFloat(data, "u[0].scale", {0.5f});
   setFloat(data, "u[1].scale", {2.0f});
   interp::StageRunner runner(p.module);
-  runner.bindBuffer(data.set(), data.binding(), std::as_bytes(std::span<const uint8_t>(data.bytes())));
+  bindUniforms(runner, data);
   bindByName(runner, p.compiled.reflection, {{"u[0].tex", &red}});
   runner.resize(4);
   for (uint32_t i = 0; i < 4; ++i) {

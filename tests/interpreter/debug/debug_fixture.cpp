@@ -3,20 +3,15 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
+
 #include "interpreter/debug/trace_recorder.hpp"
 
 namespace pipette::test {
 
 DebugProgram compileForDebug(const std::string& source, frontend::ShaderStage stage, const std::string& path) {
   DebugProgram p;
-  frontend::CompileOptions options;
-  options.optimize = false;
-  p.compiled = frontend::compileShader({path, source, stage}, options);
-  EXPECT_TRUE(p.compiled.ok) << frontend::formatDiagnostics(p.compiled.diagnostics);
-  if (!p.compiled.ok) return p;
-  interp::DecodeResult r = interp::decodeModule(p.compiled.spirv);
-  EXPECT_FALSE(r.error) << (r.error ? r.error->message : "");
-  p.module = r.module;
+  static_cast<GlslProgram&>(p) = compileGlsl(source, stage, false, path);
   return p;
 }
 
@@ -45,7 +40,8 @@ interp::debug::Recording recordRun(const DebugProgram& p, interp::StageRunner& r
     EXPECT_TRUE(l.inconsistent.empty()) << "lane " << l.lane << ": " << l.inconsistent.size()
                                         << " variables end with values the record does not explain, first "
                                         << m.debugInfo->variables[l.inconsistent.empty() ? 0 : l.inconsistent[0]].name;
-    if (l.outcome == Outcome::Discarded || l.lane >= runner.invocations()) continue;
+    EXPECT_EQ(l.outcome == Outcome::NotRun, l.lane >= runner.invocations()) << "lane " << l.lane;
+    if (l.outcome != Outcome::Returned) continue;
     for (uint32_t v = 0; v < m.debugInfo->variables.size(); ++v) {
       const Variable& var = m.debugInfo->variables[v];
       if (var.role != VariableRole::Output) continue;
@@ -98,6 +94,25 @@ int32_t variableIndex(const interp::debug::DebugInfo& info, std::string_view nam
   for (uint32_t i = 0; i < info.variables.size(); ++i)
     if (info.variables[i].name == name) return int32_t(i);
   return -1;
+}
+
+std::vector<uint32_t> floatWords(std::initializer_list<float> values) {
+  std::vector<uint32_t> words;
+  for (float f : values) words.push_back(std::bit_cast<uint32_t>(f));
+  return words;
+}
+
+interp::debug::GlslType lightStructType() {
+  using interp::debug::GlslType;
+  GlslType t;
+  t.kind = GlslType::Kind::Struct;
+  t.name = "Light";
+  t.members = {GlslType::vectorOf(interp::ScalarKind::Float, 3), GlslType::scalarOf(interp::ScalarKind::Float)};
+  t.memberNames = {"position", "power"};
+  t.memberOffsets = {0, 3};
+  t.words = 4;
+  t.count = 2;
+  return t;
 }
 
 }  // namespace pipette::test

@@ -1,26 +1,24 @@
 // Test support for the debugger's engine side: GLSL compiled by the frontend unoptimized (as a
-// debug session compiles it) and decoded, and small look-ups into its debug side table.
+// debug session compiles it) and decoded, look-ups into its debug side table, a recorded run
+// with the checks every recording must pass, and small values to compute with.
 #pragma once
+#include <initializer_list>
 #include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "frontend/glsl_compiler.hpp"
 #include "interpreter/debug/debug_info.hpp"
 #include "interpreter/debug/recording.hpp"
-#include "interpreter/module.hpp"
-#include "interpreter/stage_runner.hpp"
+#include "tests/interpreter/glsl_program.hpp"
 
 namespace pipette::test {
 
-struct DebugProgram {
-  frontend::CompiledShader compiled;
-  std::shared_ptr<const interp::Module> module;
+struct DebugProgram : GlslProgram {
   const interp::debug::DebugInfo& info() const { return *module->debugInfo; }
 };
 
-// Compiles and decodes; a failure is a test failure (and a null module).
+// Compiles (unoptimized) and decodes; a failure is a test failure (and a null module).
 DebugProgram compileForDebug(const std::string& source,
                              frontend::ShaderStage stage = frontend::ShaderStage::Fragment,
                              const std::string& path = "t.frag");
@@ -46,5 +44,9 @@ std::vector<std::string> allChanges(const interp::debug::LaneRecording& r);
 // The first Statement step on source line `line`, or steps.size().
 uint32_t firstStepAt(const interp::debug::LaneRecording& r, uint32_t line);
 int32_t variableIndex(const interp::debug::DebugInfo& info, std::string_view name);
+
+// Float words, and a struct Light { vec3 position; float power; } to compute with.
+std::vector<uint32_t> floatWords(std::initializer_list<float> values);
+interp::debug::GlslType lightStructType();
 
 }  // namespace pipette::test

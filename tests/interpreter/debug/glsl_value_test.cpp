@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "interpreter/debug/glsl_value.hpp"
+#include "tests/interpreter/debug/debug_fixture.hpp"
 
 namespace pipette::test {
 namespace {
@@ -16,23 +17,7 @@ using interp::debug::formatValue;
 using interp::debug::GlslType;
 using interp::debug::toJson;
 
-std::vector<uint32_t> floats(std::initializer_list<float> values) {
-  std::vector<uint32_t> words;
-  for (float f : values) words.push_back(std::bit_cast<uint32_t>(f));
-  return words;
-}
-
-GlslType lightType() {
-  GlslType t;
-  t.kind = GlslType::Kind::Struct;
-  t.name = "Light";
-  t.members = {GlslType::vectorOf(ScalarKind::Float, 3), GlslType::scalarOf(ScalarKind::Int)};
-  t.memberNames = {"position", "count"};
-  t.memberOffsets = {0, 3};
-  t.words = 4;
-  t.count = 2;
-  return t;
-}
+std::vector<uint32_t> floats(std::initializer_list<float> values) { return floatWords(values); }
 
 TEST(GlslValue, ScalarsAsGlslWritesThem) {
   EXPECT_EQ(formatScalar(ScalarKind::Float, std::bit_cast<uint32_t>(0.5f)), "0.5");
@@ -57,9 +42,7 @@ TEST(GlslValue, CompositesAsGlslWritesThem) {
   EXPECT_EQ(GlslType::matrixOf(2, 3).name, "mat2x3");
   EXPECT_EQ(formatValue(GlslType::matrixOf(2, 3), floats({1, 2, 3, 4, 5, 6})),
             "mat2x3(vec3(1.0, 2.0, 3.0), vec3(4.0, 5.0, 6.0))");
-  std::vector<uint32_t> light = floats({1, 2, 3});
-  light.push_back(7);
-  EXPECT_EQ(formatValue(lightType(), light), "Light(position: vec3(1.0, 2.0, 3.0), count: 7)");
+  EXPECT_EQ(formatValue(lightStructType(), floats({1, 2, 3, 7})), "Light(position: vec3(1.0, 2.0, 3.0), power: 7.0)");
   const GlslType array = GlslType::arrayOf(GlslType::scalarOf(ScalarKind::Float), 3);
   EXPECT_EQ(array.name, "float[3]");
   EXPECT_EQ(formatValue(array, floats({1, 2, 3})), "float[3](1.0, 2.0, 3.0)");
@@ -70,9 +53,9 @@ TEST(GlslValue, CompositesAsGlslWritesThem) {
 TEST(GlslValue, JsonNumbersArraysAndObjects) {
   EXPECT_EQ(toJson(GlslType::vectorOf(ScalarKind::Float, 3), floats({0.1f, 0.25f, 1.0f})).dump(), "[0.1,0.25,1.0]");
   EXPECT_EQ(toJson(GlslType::matrixOf(2, 2), floats({1, 0, 0, 1})).dump(), "[[1.0,0.0],[0.0,1.0]]");
-  std::vector<uint32_t> light = floats({1, 2, 3});
-  light.push_back(std::bit_cast<uint32_t>(-7));
-  EXPECT_EQ(toJson(lightType(), light).dump(), R"({"count":-7,"position":[1.0,2.0,3.0]})");
+  EXPECT_EQ(toJson(lightStructType(), floats({1, 2, 3, -7})).dump(), R"({"position":[1.0,2.0,3.0],"power":-7.0})");
+  EXPECT_EQ(toJson(GlslType::vectorOf(ScalarKind::Int, 2), std::vector<uint32_t>{std::bit_cast<uint32_t>(-7), 3}).dump(),
+            "[-7,3]");
   EXPECT_EQ(toJson(GlslType::vectorOf(ScalarKind::Float, 2), floats({NAN, INFINITY})).dump(), R"(["NaN","Infinity"])");
   EXPECT_EQ(toJson(GlslType::scalarOf(ScalarKind::Bool), std::vector<uint32_t>{1}).dump(), "true");
   EXPECT_EQ(toJson(GlslType::scalarOf(ScalarKind::UInt), std::vector<uint32_t>{4000000000u}).dump(), "4000000000");
@@ -82,9 +65,9 @@ TEST(GlslValue, JsonNumbersArraysAndObjects) {
 }
 
 TEST(GlslValue, PartsForAVariablesView) {
-  auto parts = interp::debug::partsOf(lightType());
+  auto parts = interp::debug::partsOf(lightStructType());
   ASSERT_EQ(parts.size(), 2u);
-  EXPECT_EQ(parts[1].name, "count");
+  EXPECT_EQ(parts[1].name, "power");
   EXPECT_EQ(parts[1].offset, 3u);
   auto components = interp::debug::partsOf(GlslType::vectorOf(ScalarKind::Float, 4));
   ASSERT_EQ(components.size(), 4u);
@@ -94,12 +77,13 @@ TEST(GlslValue, PartsForAVariablesView) {
   EXPECT_EQ(columns[2].name, "[2]");
   EXPECT_EQ(columns[2].offset, 4u);
   EXPECT_EQ(columns[2].type->name, "vec2");
-  EXPECT_TRUE(interp::debug::hasNanOrInf(lightType(), floats({1, INFINITY, 0, 0})));
-  EXPECT_FALSE(interp::debug::hasNanOrInf(lightType(), floats({1, 2, 0, NAN})));  // NaN bits in the int
+  EXPECT_TRUE(interp::debug::hasNanOrInf(lightStructType(), floats({1, INFINITY, 0, 0})));
+  EXPECT_FALSE(interp::debug::hasNanOrInf(lightStructType(), floats({1, 2, 0, 0})));
+  EXPECT_FALSE(interp::debug::hasNanOrInf(GlslType::vectorOf(ScalarKind::Int, 2), floats({NAN, 1})));  // NaN bits in an int
 }
 
 TEST(GlslValue, AccessPathsIntoTypes) {
-  const GlslType lights = GlslType::arrayOf(lightType(), 2);
+  const GlslType lights = GlslType::arrayOf(lightStructType(), 2);
   auto p = interp::debug::pathOf(lights, 5, 1);
   EXPECT_EQ(p.path, "[1].position.y");
   EXPECT_EQ(p.type->name, "float");

@@ -19,11 +19,12 @@ void setFloat(interp::StageRunner& runner, const char* name, uint32_t invocation
   ASSERT_TRUE(runner.setInput(name, invocation, std::span<const float>(&value, 1), &error)) << error;
 }
 
-// x = 2 + invocation for each of the quad's four invocations (and the rest of the batch).
-Recording recordWithX(const DebugProgram& p, uint32_t lane, uint32_t invocations = 4, float first = 2.0f) {
+// input = first + invocation for each invocation (by default the quad's four, x = 2, 3, 4, 5).
+Recording recordWithX(const DebugProgram& p, uint32_t lane, uint32_t invocations = 4, float first = 2.0f,
+                      const char* input = "x") {
   interp::StageRunner runner(p.module);
   runner.resize(invocations);
-  for (uint32_t i = 0; i < invocations; ++i) setFloat(runner, "x", i, first + float(i));
+  for (uint32_t i = 0; i < invocations; ++i) setFloat(runner, input, i, first + float(i));
   return recordRun(p, runner, lane);
 }
 
@@ -94,6 +95,11 @@ void main() {
   EXPECT_EQ(interp::debug::formatValue(l.finalValue(a)), "25.0");
   // Every line ran once.
   for (const auto& count : l.lineCounts()) EXPECT_EQ(count.count, 1u) << "line " << count.line;
+  // A quad of which only two lanes were launched: the others are marked as never run.
+  Recording half = recordWithX(p, 1, 2);
+  EXPECT_EQ(half.lanes[3].outcome, interp::debug::Outcome::NotRun);
+  EXPECT_TRUE(half.lanes[3].steps.empty());
+  EXPECT_EQ(half.quadAt(1)[3].step, 0u);
 }
 
 TEST(TraceRecorder, LoopsWithBreakAndContinueStepEachIterationAndKeepHistory) {
@@ -355,6 +361,32 @@ void main() {
   EXPECT_NE(r.divergence[0].targets[0], r.divergence[0].targets[3]);
 }
 
+// A derivative taken where only half the quad runs: the difference reads the other lanes'
+// values from before they went elsewhere, and the recording says so.
+TEST(TraceRecorder, DerivativesWithQuadLanesElsewhereAreNoted) {
+  DebugProgram p = compileForDebug(R"(#version 330 core
+in float x;
+out vec4 color;
+void main() {
+  float y = x * x;
+  float d = 0.0;
+  if (x > 3.5) d = dFdx(y);
+  color = vec4(d);
+}
+)");
+  ASSERT_TRUE(p.module);
+  Recording r = recordWithX(p, 2);  // x = 2, 3, 4, 5: lanes 2 and 3 take the derivative
+  const auto& l = r.lane();
+  ASSERT_EQ(l.derivativeNotes.size(), 1u);
+  EXPECT_EQ(l.derivativeNotes[0].missingLanes, 0x3u);
+  const std::string note = describe(l, l.derivativeNotes[0]);
+  EXPECT_NE(note.find("t.frag:7: dFdx ran while lanes 0, 1 of the quad did not"), std::string::npos) << note;
+  EXPECT_TRUE(r.lanes[0].derivativeNotes.empty());
+  // With the whole quad running it, no note.
+  Recording all = recordWithX(p, 2, 4, 10.0f);
+  EXPECT_TRUE(all.lane().derivativeNotes.empty());
+}
+
 // The vertex stage records just the one lane, with its built-in outputs.
 TEST(TraceRecorder, AVertexIsOneLaneWithItsBuiltInOutputs) {
   DebugProgram p = compileForDebug(R"(#version 330 core
@@ -382,52 +414,46 @@ void main() {
                                                             "vColor: ? -> vec3(4.0, 2.0, -2.0)"}));
 }
 
-// Exactness by construction, lane by lane: a shader with every kind of control flow (a loop
-// with break and continue whose trip count depends on the input, a switch with fall-through,
-// an early return from a function with out parameters, an early return from main, discard)
-// recorded for each lane of a batch; recordRun checks that the record adds up to the
-// registers and that each output's final value is what the batch wrote.
+// Exactness by construction, lane by lane: kControlFlowShader (a loop with break and continue
+// whose trip count depends on the input, a switch with fall-through, an early return from a
+// function with out parameters, discard) recorded for each lane of a batch; recordRun checks
+// that the record adds up to the registers and that each output's final value is what the
+// batch wrote.
 TEST(TraceRecorder, EveryLanesRecordEndsWithWhatTheBatchWrote) {
-  DebugProgram p = compileForDebug(R"(#version 330 core
-in float x;
-out vec4 color;
-void classify(in int n, out int kind, inout float acc) {
-  kind = 0;
-  if (n < 0) { kind = -1; return; }
-  for (int i = 0; i < 100; ++i) {
-    if (i >= n) break;
-    if (i % 3 == 1) continue;
-    acc += float(i);
-  }
-  switch (n % 4) {
-    case 0: kind = 10;
-    case 1: kind += 1; break;
-    case 2: kind = 20; break;
-    default: kind = 30;
-  }
-}
-void main() {
-  int n = int(x);
-  if (n == 13) discard;
-  int kind;
-  float acc = 0.5;
-  if (n == 7) { color = vec4(7.0); return; }
-  classify(n, kind, acc);
-  color = vec4(float(kind), acc, float(n), 1.0);
-}
-)");
+  DebugProgram p = compileForDebug(kControlFlowShader);
   ASSERT_TRUE(p.module);
   for (uint32_t lane = 0; lane < interp::kLanes; ++lane) {
-    Recording r = recordWithX(p, lane, interp::kLanes, -5.0f);
-    const float x = -5.0f + float(lane);
-    EXPECT_EQ(r.lane().outcome, x == 13.0f ? interp::debug::Outcome::Discarded : interp::debug::Outcome::Returned);
-    if (x == 13.0f || x == 7.0f || x < 0.0f) continue;
-    // The loop ran min(n, 100) + 1 conditions.
+    Recording r = recordWithX(p, lane, interp::kLanes, -5.0f, "vX");
+    const int n = int(lane) - 5;
+    EXPECT_EQ(r.lane().outcome, n == 13 ? interp::debug::Outcome::Discarded : interp::debug::Outcome::Returned);
+    if (n == 13 || n < 0) continue;
+    // The loop's break test ran for i = 0..n.
     uint32_t conditions = 0;
     for (const auto& c : r.lane().lineCounts())
       if (c.line == 8) conditions = c.count;
-    EXPECT_EQ(conditions, uint32_t(x) + 1) << "lane " << lane;
+    EXPECT_EQ(conditions, uint32_t(n) + 1) << "lane " << lane;
   }
+}
+
+// Lanes that return early from main keep their output while the others store theirs later.
+TEST(TraceRecorder, AnEarlyReturnFromMainKeepsItsOutput) {
+  DebugProgram p = compileForDebug(R"(#version 330 core
+in float x;
+out vec4 color;
+void main() {
+  if (x < 3.5) {
+    color = vec4(1.0, 2.0, 3.0, 4.0);
+    return;
+  }
+  color = vec4(x, x, 0.0, 1.0);
+}
+)");
+  ASSERT_TRUE(p.module);
+  Recording r = recordWithX(p, 0);  // x = 2, 3 return early; 4, 5 do not
+  const int32_t color = variableIndex(r.lane().debugInfo(), "color");
+  EXPECT_EQ(interp::debug::formatValue(r.lanes[0].finalValue(color)), "vec4(1.0, 2.0, 3.0, 4.0)");
+  EXPECT_EQ(interp::debug::formatValue(r.lanes[3].finalValue(color)), "vec4(5.0, 5.0, 0.0, 1.0)");
+  EXPECT_EQ(stepText(r.lanes[0], uint32_t(r.lanes[0].steps.size() - 1)), "7 Return d0");
 }
 
 }  // namespace
