@@ -4,6 +4,8 @@
 #include "interpreter/debug/trace_recorder.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cmath>
 #include <limits>
 #include <tuple>
 #include <spirv/unified1/spirv.hpp>
@@ -384,6 +386,17 @@ void TraceRecorder::checkNan(LaneState& l, const ExecState& s, const Instruction
   const InstructionInfo& info = info_.instructions[instruction];
   if (!in.resultId || passesValuesOn(info.opcode) || r.nanOrigins.size() >= kMaxNanOrigins) return;
   const Module& m = *module_;
+  // The common case first, cheaply: an int or bool result, or float words all finite.
+  const Type& resultType = m.types[m.typeOfId[in.resultId]];
+  const uint32_t resultReg = m.regOf[in.resultId];
+  if (resultReg == ~0u || resultType.kind == TypeKind::Pointer) return;
+  if (resultType.scalar != ScalarKind::Float && resultType.scalar != ScalarKind::None) return;
+  if (resultType.scalar == ScalarKind::Float) {
+    bool finite = true;
+    for (uint32_t c = 0; c < resultType.words && finite; ++c)
+      finite = std::isfinite(std::bit_cast<float>(s.regs[resultReg + c * uint32_t(kLanes) + l.lane]));
+    if (finite) return;
+  }
   auto valueOf = [&](uint32_t id, Value& out) {
     const uint32_t typeId = m.typeOfId[id], reg = m.regOf[id];
     const Type& t = m.types[typeId];
