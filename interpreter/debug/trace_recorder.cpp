@@ -294,6 +294,15 @@ void TraceRecorder::afterInstruction(const ExecState& s, const Instruction& in, 
   if (in.opcode == spv::OpBranchConditional || in.opcode == spv::OpSwitch) noteBranch(s, in, k);
 }
 
+// The variable (and the word in it) an access reaches for this lane: at a fixed register, or
+// at the address the lane's pointer register holds.
+const Variable* TraceRecorder::accessed(const ExecState& s, const LaneState& l, const MemoryAccess& access,
+                                        uint32_t* word) const {
+  if (access.kind == MemoryAccess::Kind::None) return nullptr;
+  const uint32_t address = access.kind == MemoryAccess::Kind::Static ? access.reg : s.regs[access.reg + l.lane];
+  return info_.variableAt(address, word);
+}
+
 // How the running code names words [word, word + words) of variable `storage`: through a
 // pointer parameter of the current call that points at them, or as the variable itself; and
 // the words' offset within that.
@@ -309,10 +318,8 @@ std::pair<uint32_t, uint32_t> TraceRecorder::viewOf(const LaneState& l, uint32_t
 // function names them (through a pointer parameter if it points there), and their old value.
 void TraceRecorder::prepareWrite(LaneState& l, const ExecState& s, uint32_t instruction) {
   const MemoryAccess& w = info_.instructions[instruction].write;
-  if (w.kind == MemoryAccess::Kind::None) return;
-  const uint32_t address = w.kind == MemoryAccess::Kind::Static ? w.reg : s.regs[w.reg + l.lane];
   uint32_t word = 0;
-  const Variable* target = info_.variableAt(address, &word);
+  const Variable* target = accessed(s, l, w, &word);
   if (!target) return;
   LaneState::PendingWrite& p = l.write;
   p.storage = uint32_t(info_.indexOf(target));
@@ -354,10 +361,8 @@ void TraceRecorder::recordWrite(LaneState& l, const ExecState& s) {
 // A read of variable words that nothing has written yet (GLSL leaves them undefined).
 void TraceRecorder::checkRead(LaneState& l, const ExecState& s, uint32_t instruction) {
   const MemoryAccess& read = info_.instructions[instruction].read;
-  if (read.kind == MemoryAccess::Kind::None) return;
-  const uint32_t address = read.kind == MemoryAccess::Kind::Static ? read.reg : s.regs[read.reg + l.lane];
   uint32_t word = 0;
-  const Variable* source = info_.variableAt(address, &word);
+  const Variable* source = accessed(s, l, read, &word);
   if (!source) return;
   const uint32_t v = uint32_t(info_.indexOf(source));
   LaneRecording& r = *l.rec;

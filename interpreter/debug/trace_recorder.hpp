@@ -48,6 +48,7 @@ class TraceRecorder : public DebugHook {
   void prepareWrite(LaneState& l, const ExecState& s, uint32_t instruction);
   void recordWrite(LaneState& l, const ExecState& s);
   void checkRead(LaneState& l, const ExecState& s, uint32_t instruction);
+  const Variable* accessed(const ExecState& s, const LaneState& l, const MemoryAccess& access, uint32_t* word) const;
   std::pair<uint32_t, uint32_t> viewOf(const LaneState& l, uint32_t storage, uint32_t word, uint32_t words) const;
   void checkNan(LaneState& l, const ExecState& s, const Instruction& in, uint32_t instruction);
   void noteBranch(const ExecState& s, const Instruction& in, uint32_t instruction);

@@ -165,17 +165,7 @@ TEST_P(EndToEnd, DivergentControlFlowMatchesHost) {
 // lanes (forwarded into the output's words when the value is built right before it) must not
 // reach them, even though every lane still running takes part in it.
 TEST_P(EndToEnd, EarlyReturnFromMainKeepsTheOutput) {
-  GlslProgram p = compileGlsl(R"(#version 330 core
-in float vX;
-out vec4 fragColor;
-void main() {
-  if (vX < 5.0) {
-    fragColor = vec4(1.0, 2.0, 3.0, 4.0);
-    return;
-  }
-  fragColor = vec4(vX, vX, 0.0, 1.0);
-}
-)", ShaderStage::Fragment, GetParam());
+  GlslProgram p = compileGlsl(kEarlyReturnShader, ShaderStage::Fragment, GetParam());
   ASSERT_TRUE(p.module);
   interp::StageRunner runner(p.module);
   runner.resize(32);

@@ -52,4 +52,16 @@ void main() {
 }
 )";
 
+const char* const kEarlyReturnShader = R"(#version 330 core
+in float vX;
+out vec4 fragColor;
+void main() {
+  if (vX < 5.0) {
+    fragColor = vec4(1.0, 2.0, 3.0, 4.0);
+    return;
+  }
+  fragColor = vec4(vX, vX, 0.0, 1.0);
+}
+)";
+
 }  // namespace pipette::test

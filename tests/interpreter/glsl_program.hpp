@@ -29,4 +29,8 @@ void bindUniforms(interp::StageRunner& runner, const frontend::UniformData& data
 // early return from a function with out and inout parameters, and discard (for vX = 13).
 extern const char* const kControlFlowShader;
 
+// vX < 5 writes fragColor = (1, 2, 3, 4) and returns from main early; the others write
+// (vX, vX, 0, 1) after the if.
+extern const char* const kEarlyReturnShader;
+
 }  // namespace pipette::test

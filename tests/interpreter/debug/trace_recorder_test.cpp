@@ -437,22 +437,12 @@ TEST(TraceRecorder, EveryLanesRecordEndsWithWhatTheBatchWrote) {
 
 // Lanes that return early from main keep their output while the others store theirs later.
 TEST(TraceRecorder, AnEarlyReturnFromMainKeepsItsOutput) {
-  DebugProgram p = compileForDebug(R"(#version 330 core
-in float x;
-out vec4 color;
-void main() {
-  if (x < 3.5) {
-    color = vec4(1.0, 2.0, 3.0, 4.0);
-    return;
-  }
-  color = vec4(x, x, 0.0, 1.0);
-}
-)");
+  DebugProgram p = compileForDebug(kEarlyReturnShader);
   ASSERT_TRUE(p.module);
-  Recording r = recordWithX(p, 0);  // x = 2, 3 return early; 4, 5 do not
-  const int32_t color = variableIndex(r.lane().debugInfo(), "color");
+  Recording r = recordWithX(p, 0, 4, 3.5f, "vX");  // vX = 3.5, 4.5 return early; 5.5, 6.5 do not
+  const int32_t color = variableIndex(r.lane().debugInfo(), "fragColor");
   EXPECT_EQ(interp::debug::formatValue(r.lanes[0].finalValue(color)), "vec4(1.0, 2.0, 3.0, 4.0)");
-  EXPECT_EQ(interp::debug::formatValue(r.lanes[3].finalValue(color)), "vec4(5.0, 5.0, 0.0, 1.0)");
+  EXPECT_EQ(interp::debug::formatValue(r.lanes[3].finalValue(color)), "vec4(6.5, 6.5, 0.0, 1.0)");
   EXPECT_EQ(stepText(r.lanes[0], uint32_t(r.lanes[0].steps.size() - 1)), "7 Return d0");
 }
 
