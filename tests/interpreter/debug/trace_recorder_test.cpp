@@ -5,7 +5,10 @@
 // outputs' final values are the ones the batch computed.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "interpreter/debug/diagnoses.hpp"
+#include "interpreter/debug/trace_recorder.hpp"
 #include "tests/interpreter/debug/debug_fixture.hpp"
 
 namespace pipette::test {
@@ -385,6 +388,39 @@ void main() {
   // With the whole quad running it, no note.
   Recording all = recordWithX(p, 2, 4, 10.0f);
   EXPECT_TRUE(all.lane().derivativeNotes.empty());
+}
+
+// A runaway loop stops at the instruction budget; the record keeps what ran, and says so.
+TEST(TraceRecorder, ARunawayLoopIsKeptUpToTheBudget) {
+  DebugProgram p = compileForDebug(R"(#version 330 core
+in float x;
+out vec4 color;
+void main() {
+  float y = 0.0;
+  while (x > 0.0) {
+    y += 1.0;
+  }
+  color = vec4(y);
+}
+)");
+  ASSERT_TRUE(p.module);
+  interp::StageRunner runner(p.module);
+  runner.resize(4);
+  runner.setInstructionBudget(2000);
+  for (uint32_t i = 0; i < 4; ++i) setFloat(runner, "x", i, 1.0f);
+  interp::debug::TraceRecorder recorder(p.module, 1);
+  runner.setDebugHook(&recorder);
+  interp::RunResult result = runner.run();
+  ASSERT_FALSE(result.ok);
+  Recording r = recorder.finish(result);
+  EXPECT_EQ(r.lane().outcome, interp::debug::Outcome::Failed);
+  EXPECT_FALSE(r.result.ok);
+  std::map<uint32_t, uint32_t> counts;
+  for (const auto& c : r.lane().lineCounts()) counts[c.line] = c.count;
+  EXPECT_GT(counts[7], 100u);  // y += 1.0, until the budget ran out
+  const int32_t y = variableIndex(r.lane().debugInfo(), "y");
+  EXPECT_EQ(interp::debug::formatValue(r.lane().finalValue(y)),
+            interp::debug::formatValue(*r.lane().valueAfter(y, uint32_t(r.lane().steps.size() - 1))));
 }
 
 // The vertex stage records just the one lane, with its built-in outputs.
