@@ -28,7 +28,8 @@ class DebugHook {
   // `lanes` enter function `function` (its parameters are already bound). The entry point is
   // entered at depth 0 once per run, after the inputs, uniforms and resets are in place.
   virtual void onCall(const ExecState&, uint32_t function, LaneMask lanes, uint32_t depth) {}
-  // Every lane that entered `function` has left it (returned or been discarded).
+  // Every lane that entered `function` has left it (returned or been discarded). Not called
+  // when the run stops on its instruction budget.
   virtual void onReturn(const ExecState&, uint32_t function, uint32_t depth) {}
   // `lanes` start running block `block` of `function`; state.active == lanes.
   virtual void onBlockEnter(const ExecState&, uint32_t function, uint32_t block, LaneMask lanes,
