@@ -229,7 +229,11 @@ void ModuleDecoder::lowerFunction(const RawFunction& rf, uint32_t functionIndex)
   Module& m = d_.module();
   std::vector<uint32_t> order = structuredOrder(rf);
   d_.currentFunction = functionIndex;
-  d_.inEntryFunction = rf.id == entryId_;
+  const auto returns = std::count_if(rf.blocks.begin(), rf.blocks.end(), [](const RawBlock& b) {
+    return !b.instructions.empty() &&
+           (b.instructions.back()->op == spv::OpReturn || b.instructions.back()->op == spv::OpReturnValue);
+  });
+  d_.forwardStores = rf.id == entryId_ && returns <= 1;
   d_.blockIndexByLabel.clear();
   for (uint32_t i = 0; i < order.size(); ++i) d_.blockIndexByLabel[rf.blocks[order[i]].label] = i;
   Function& f = m.functions[functionIndex];
@@ -237,6 +241,7 @@ void ModuleDecoder::lowerFunction(const RawFunction& rf, uint32_t functionIndex)
   f.blockCount = static_cast<uint32_t>(order.size());
   for (uint32_t b : order) {
     const RawBlock& rb = rf.blocks[b];
+    d_.currentBlock = static_cast<uint32_t>(m.blocks.size()) - f.firstBlock;
     Block block;
     block.labelId = rb.label;
     block.firstInstruction = static_cast<uint32_t>(m.instructions.size());
