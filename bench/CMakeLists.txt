@@ -2,7 +2,7 @@
 find_package(OpenGL COMPONENTS EGL)
 if(OpenGL_EGL_FOUND)
   add_executable(pipette-bench pipette_bench.cpp llvmpipe_renderer.cpp allocation_counter.cpp)
-  target_link_libraries(pipette-bench PRIVATE pipette_pipeline OpenGL::EGL)
+  target_link_libraries(pipette-bench PRIVATE pipette_assets OpenGL::EGL)
   target_compile_definitions(pipette-bench PRIVATE PIPETTE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 else()
   message(STATUS "Mesa EGL not found: pipette-bench is not built (run scripts/setup.sh)")

@@ -26,7 +26,7 @@
 #include "bench/allocation_counter.hpp"
 #include "bench/llvmpipe_renderer.hpp"
 #include "frontend/uniform_data.hpp"
-#include "pipeline/mesh.hpp"
+#include "pipeline/assets/mesh.hpp"
 #include "pipeline/renderer.hpp"
 
 namespace {

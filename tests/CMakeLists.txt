@@ -1,5 +1,6 @@
-# Unit and end-to-end tests, one folder per source library. Each folder's CMakeLists adds
-# its GoogleTest executables with pipette_add_test().
+# Unit and end-to-end tests, mirroring the source folders. Each folder's CMakeLists adds its
+# GoogleTest executables with pipette_add_test(); each test tree keeps its shared helpers in
+# its own helpers/ folder.
 include(GoogleTest)
 
 function(pipette_add_test name)
@@ -10,8 +11,6 @@ function(pipette_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(dir interpreter frontend pipeline shader_test cli)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+add_subdirectory(interpreter)
+add_subdirectory(frontend)
+add_subdirectory(pipeline)

@@ -1,10 +1,4 @@
 # The `pipette` command-line tool: main.cpp routes to one file per command.
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(pipette ${CLI_SOURCES})
-target_link_libraries(pipette PRIVATE pipette_frontend pipette_interpreter)
-if(TARGET pipette_pipeline)
-  target_link_libraries(pipette PRIVATE pipette_pipeline)
-endif()
-if(TARGET pipette_shader_test)
-  target_link_libraries(pipette PRIVATE pipette_shader_test)
-endif()
+target_link_libraries(pipette PRIVATE pipette_scene pipette_shader_test pipette_frontend)

@@ -14,13 +14,13 @@
 
 #include "frontend/shader_source.hpp"
 #include "pipeline/cli/commands.hpp"
-#include "pipeline/demo.hpp"
-#include "pipeline/image_io.hpp"
-#include "pipeline/scene_file.hpp"
-#include "pipeline/scene_presets.hpp"
-#include "pipeline/scene_renderer.hpp"
-#include "pipeline/teaching_views.hpp"
-#include "pipeline/uniform_feeder.hpp"
+#include "pipeline/scene/demo.hpp"
+#include "pipeline/assets/image_io.hpp"
+#include "pipeline/scene/scene_file.hpp"
+#include "pipeline/scene/scene_presets.hpp"
+#include "pipeline/scene/scene_renderer.hpp"
+#include "pipeline/scene/teaching_views.hpp"
+#include "pipeline/scene/uniform_feeder.hpp"
 
 namespace pipette::cli {
 

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "pipeline/cli/commands.hpp"
-#include "pipeline/image_io.hpp"
+#include "pipeline/assets/image_io.hpp"
 #include "pipeline/shader_test/expectations.hpp"
 #include "pipeline/shader_test/shader_test_runner.hpp"
 

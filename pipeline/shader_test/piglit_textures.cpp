@@ -2,7 +2,7 @@
 // 8 bits a channel, so values are rounded to n/255 here too; depth textures keep floats.
 #include "pipeline/shader_test/piglit_textures.hpp"
 
-#include "pipeline/procedural_textures.hpp"
+#include "pipeline/assets/procedural_textures.hpp"
 
 #include <algorithm>
 #include <cmath>

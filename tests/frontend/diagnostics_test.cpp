@@ -6,7 +6,7 @@
 #include <chrono>
 
 #include "frontend/diagnostic.hpp"
-#include "tests/frontend/test_util.hpp"
+#include "tests/frontend/helpers/test_util.hpp"
 
 namespace pipette::frontend::test {
 

@@ -3,7 +3,7 @@
 // which come out under the pipette_ names of the contract in legacy_builtins.hpp.
 #include <gtest/gtest.h>
 
-#include "tests/frontend/test_util.hpp"
+#include "tests/frontend/helpers/test_util.hpp"
 
 namespace pipette::frontend::test {
 

@@ -5,7 +5,7 @@
 #include "frontend/do_while_scope.hpp"
 #include "frontend/shader_lowering.hpp"
 #include "frontend/source_text.hpp"
-#include "test_util.hpp"
+#include "tests/frontend/helpers/test_util.hpp"
 
 namespace pipette::frontend {
 namespace {

@@ -5,7 +5,7 @@
 
 #include "frontend/float_literals.hpp"
 #include "frontend/shader_lowering.hpp"
-#include "test_util.hpp"
+#include "tests/frontend/helpers/test_util.hpp"
 
 namespace pipette::frontend {
 namespace {

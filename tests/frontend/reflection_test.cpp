@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "frontend/reflection.hpp"
-#include "tests/frontend/test_util.hpp"
+#include "tests/frontend/helpers/test_util.hpp"
 
 namespace pipette::frontend::test {
 

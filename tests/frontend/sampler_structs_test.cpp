@@ -10,7 +10,7 @@
 #include "frontend/spirv_sampler_structs.hpp"
 #include "frontend/spirv_validator.hpp"
 #include "frontend/uniform_data.hpp"
-#include "tests/frontend/test_util.hpp"
+#include "tests/frontend/helpers/test_util.hpp"
 
 namespace pipette::frontend::test {
 

@@ -4,7 +4,7 @@
 
 #include "frontend/glsl_tokens.hpp"
 #include "frontend/shadow_depth_mode.hpp"
-#include "test_util.hpp"
+#include "tests/frontend/helpers/test_util.hpp"
 
 namespace pipette::frontend {
 namespace {

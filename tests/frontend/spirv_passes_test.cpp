@@ -9,7 +9,7 @@
 #include "frontend/spirv_disassembly.hpp"
 #include "frontend/spirv_passes.hpp"
 #include "frontend/spirv_validator.hpp"
-#include "tests/frontend/test_util.hpp"
+#include "tests/frontend/helpers/test_util.hpp"
 
 namespace pipette::frontend::test {
 

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "frontend/stage_linker.hpp"
-#include "tests/frontend/test_util.hpp"
+#include "tests/frontend/helpers/test_util.hpp"
 
 namespace pipette::frontend::test {
 

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "frontend/unfolded_constants.hpp"
-#include "test_util.hpp"
+#include "tests/frontend/helpers/test_util.hpp"
 
 namespace pipette::frontend {
 namespace {

@@ -5,7 +5,7 @@
 #include <cstring>
 
 #include "frontend/uniform_data.hpp"
-#include "tests/frontend/test_util.hpp"
+#include "tests/frontend/helpers/test_util.hpp"
 
 namespace pipette::frontend::test {
 

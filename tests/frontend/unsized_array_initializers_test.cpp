@@ -6,7 +6,7 @@
 #include "frontend/shader_lowering.hpp"
 #include "frontend/source_text.hpp"
 #include "frontend/unsized_array_initializers.hpp"
-#include "test_util.hpp"
+#include "tests/frontend/helpers/test_util.hpp"
 
 namespace pipette::frontend {
 namespace {

@@ -1,5 +1,5 @@
 pipette_add_test(interpreter_tests
-  SOURCES spirv_fixture.cpp arithmetic_test.cpp control_flow_test.cpp memory_test.cpp
+  SOURCES helpers/spirv_fixture.cpp arithmetic_test.cpp control_flow_test.cpp memory_test.cpp
           glsl_std450_test.cpp module_test.cpp debug_hook_test.cpp
   LIBS pipette_interpreter SPIRV-Tools-static)
 

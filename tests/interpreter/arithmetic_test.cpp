@@ -2,7 +2,7 @@
 // that must not fault), and the linear-algebra instructions against hand-computed values.
 #include <gtest/gtest.h>
 
-#include "tests/interpreter/spirv_fixture.hpp"
+#include "tests/interpreter/helpers/spirv_fixture.hpp"
 
 namespace pipette::test {
 namespace {

@@ -3,7 +3,7 @@
 // get the result a lone invocation would.
 #include <gtest/gtest.h>
 
-#include "tests/interpreter/spirv_fixture.hpp"
+#include "tests/interpreter/helpers/spirv_fixture.hpp"
 
 namespace pipette::test {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "interpreter/debug/hook.hpp"
 #include "interpreter/exec_state.hpp"
-#include "tests/interpreter/spirv_fixture.hpp"
+#include "tests/interpreter/helpers/spirv_fixture.hpp"
 
 namespace pipette::test {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <spirv/unified1/spirv.hpp>
 
-#include "tests/interpreter/spirv_fixture.hpp"
+#include "tests/interpreter/helpers/spirv_fixture.hpp"
 
 namespace pipette::test {
 namespace {

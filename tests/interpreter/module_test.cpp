@@ -2,7 +2,7 @@
 // what the interpreter does not implement, never a silent zero.
 #include <gtest/gtest.h>
 
-#include "tests/interpreter/spirv_fixture.hpp"
+#include "tests/interpreter/helpers/spirv_fixture.hpp"
 
 namespace pipette::test {
 namespace {

@@ -9,11 +9,11 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "frontend/uniform_data.hpp"
-#include "pipeline/image_io.hpp"
-#include "pipeline/mesh.hpp"
+#include "pipeline/assets/image_io.hpp"
+#include "pipeline/assets/mesh.hpp"
 #include "pipeline/rasterizer.hpp"
 #include "pipeline/renderer.hpp"
-#include "tests/pipeline/test_program.hpp"
+#include "tests/pipeline/helpers/test_program.hpp"
 
 namespace pipette::pipeline {
 namespace {

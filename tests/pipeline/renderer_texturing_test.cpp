@@ -7,11 +7,9 @@
 
 #include <map>
 
-#include "pipeline/procedural_textures.hpp"
 #include "pipeline/renderer.hpp"
 #include "pipeline/texture.hpp"
-#include "pipeline/texture_binder.hpp"
-#include "tests/pipeline/test_program.hpp"
+#include "tests/pipeline/helpers/test_program.hpp"
 
 namespace pipette::pipeline {
 namespace {
@@ -255,26 +253,6 @@ void main() { color = vColor; })");
     EXPECT_EQ(c.y, 2.0f);  // the provoking (last) vertex of the strip's first triangle
     EXPECT_EQ(c.z, 10.0f * float(i + 1));
   }
-}
-
-TEST(RendererTexturing, ProceduralCheckerboardSampledThroughTheBinderKind) {
-  frontend::SamplerBinding s;
-  s.dimension = frontend::SamplerDim::Cube;
-  s.shadow = true;
-  s.resultKind = frontend::ScalarKind::Float;
-  SamplerKind k = samplerKindOf(s);
-  EXPECT_EQ(k.dim, interp::ImageDim::Cube);
-  EXPECT_TRUE(k.shadow);
-  uint32_t element = 0;
-  s.displayName = "uTex";
-  s.arraySize = 3;
-  EXPECT_TRUE(specNamesSampler("uTex[2]", s, &element));
-  EXPECT_EQ(element, 2u);
-  EXPECT_FALSE(specNamesSampler("uTex[3]", s, &element));
-  TextureLevel board = makeCheckerboardImage(4, 4, 2, 2, {0, 0, 0, 1}, {1, 1, 1, 1});
-  EXPECT_EQ(board.texel(0, 0, 0)[0], 0.0f);  // black bottom-left
-  EXPECT_EQ(board.texel(2, 0, 0)[0], 1.0f);
-  EXPECT_EQ(board.texel(2, 2, 0)[0], 0.0f);
 }
 
 }  // namespace
