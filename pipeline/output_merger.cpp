@@ -5,8 +5,11 @@
 #include "pipeline/output_merger.hpp"
 
 #include <algorithm>
+#include <bit>
 
 #include <glm/common.hpp>
+
+#include "interpreter/lanes.hpp"
 
 namespace pipette::pipeline {
 namespace {
@@ -76,6 +79,24 @@ glm::vec4 blendColors(const BlendState& state, const glm::vec4& src, const glm::
   return out;
 }
 
+bool takesPlainStores(const DrawState& state, const Framebuffer& framebuffer, uint32_t target) {
+  if (target >= framebuffer.colorTargetCount() || target >= kMaxColorTargets) return false;
+  const ColorTargetState& ts = state.targets[target];
+  return !ts.blend.enable && ts.writeMask == kColorWriteAll && framebuffer.colorTarget(target).isUnorm();
+}
+
+void packRgba8(const float* output, uint32_t* packed) {
+  static_assert(std::endian::native == std::endian::little, "RGBA8 words are stored as bytes R, G, B, A");
+  for (size_t lane = 0; lane < interp::kLanes; lane += laneCount<f32xWide>) {
+    u32xWide pixels{};
+    for (uint32_t ch = 0; ch < 4; ++ch) {
+      const f32xWide v = loadAs<f32xWide>(output + ch * interp::kLanes + lane);
+      pixels |= u32xWide(toUnorm8Lanes<f32xWide, i32xWide>(v)) << (8u * ch);
+    }
+    storeAs(packed + lane, pixels);
+  }
+}
+
 OutputMerger::OutputMerger(const DrawState& state, Framebuffer& framebuffer)
     : state_(state), framebuffer_(framebuffer), depthTested_(state.depth.testEnable && framebuffer.hasDepth()) {
   if (depthTested_) {
@@ -84,6 +105,8 @@ OutputMerger::OutputMerger(const DrawState& state, Framebuffer& framebuffer)
     depthWidth_ = buffer.width();
     depthHeight_ = buffer.height();
   }
+  for (uint32_t t = 0; t < framebuffer.colorTargetCount() && t < kMaxColorTargets; ++t)
+    if (takesPlainStores(state, framebuffer, t)) plainPixels_[t] = framebuffer.colorTarget(t).rgba8At(0, 0);
 }
 
 bool OutputMerger::wouldPassDepth(uint32_t x, uint32_t y, float z) const {

@@ -1,7 +1,9 @@
 // The per-fragment operations after shading: the depth test (all eight functions, the write
 // mask), blending (every equation and factor, separate RGB and alpha, the constant colour,
-// clamping for unorm targets) and the colour write mask, applied to a Framebuffer.
+// clamping for unorm targets) and the colour write mask, applied to a Framebuffer; and the
+// fast path of the common case, plain stores of RGBA8 pixels a quad at a time.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <cstring>
 
@@ -23,6 +25,15 @@ glm::vec4 blendFactor(BlendFactor factor, const glm::vec4& src, const glm::vec4&
 // the alpha factors. With blending disabled the result is src. No clamping here.
 glm::vec4 blendColors(const BlendState& state, const glm::vec4& src, const glm::vec4& dst, const glm::vec4& constant);
 
+// Whether colour target `target` takes plain stores: an RGBA8 unorm target with blending off
+// and every channel written, where the shader's colour is stored as it is (toUnorm8), a quad
+// at a time (packRgba8, then OutputMerger::storeQuadRgba8).
+bool takesPlainStores(const DrawState& state, const Framebuffer& framebuffer, uint32_t target);
+
+// RGBA8 pixels of every lane of a float vec4 output stored [component][lane] (a batch's
+// kLanes lanes), as little-endian words whose bytes are R, G, B, A (toUnorm8 per channel).
+void packRgba8(const float* output, uint32_t* packed);
+
 class OutputMerger {
  public:
   OutputMerger(const DrawState& state, Framebuffer& framebuffer);
@@ -42,6 +53,10 @@ class OutputMerger {
   // allows. For unorm targets the source, constant and result are clamped to [0, 1] (GL's
   // fixed-point rule) and stored rounded to nearest; float targets take values as they are.
   void writeColor(uint32_t target, uint32_t x, uint32_t y, const glm::vec4& color);
+  // Plain stores (takesPlainStores) into target `target` of the quad at (x, y) (x, y even):
+  // `pixels` are its four lanes packed by packRgba8, stored for the lanes in `live`.
+  [[gnu::always_inline]] void storeQuadRgba8(uint32_t target, int32_t x, int32_t y, const uint32_t* pixels,
+                                             uint32_t live);
 
  private:
   const DrawState& state_;
@@ -51,6 +66,8 @@ class OutputMerger {
   // addresses them directly.
   float* depth_ = nullptr;
   uint32_t depthWidth_ = 0, depthHeight_ = 0;
+  // The RGBA8 bytes of each target that takes plain stores, fetched once in the same way.
+  std::array<uint8_t*, kMaxColorTargets> plainPixels_{};
 };
 
 // Inline: it runs for every quad.
@@ -87,6 +104,27 @@ class OutputMerger {
     storeQuadRows(row0, row1, u32x4(pass ? z : stored));
   }
   return passed;
+}
+
+[[gnu::always_inline]] inline void OutputMerger::storeQuadRgba8(uint32_t target, int32_t x, int32_t y,
+                                                              const uint32_t* pixels, uint32_t live) {
+  const uint32_t width = framebuffer_.width();
+  uint8_t* const bytes = plainPixels_[target];
+  if (uint32_t(x) + 1 < width && uint32_t(y) + 1 < framebuffer_.height()) {
+    // Two rows of two adjacent pixels, the live lanes over what is there: no branch on the
+    // coverage, which edge quads would mispredict.
+    uint8_t* row0 = bytes + (size_t(y) * width + uint32_t(x)) * 4;
+    uint8_t* row1 = row0 + size_t(width) * 4;
+    u32x4 fresh;
+    std::memcpy(&fresh, pixels, sizeof fresh);
+    const i32x4 keep = (i32x4{1, 2, 4, 8} & int32_t(live)) != 0;
+    storeQuadRows(row0, row1, keep ? fresh : loadQuadRows(row0, row1));
+    return;
+  }
+  // The quad hangs over the top or right edge: only its live lanes have pixels.
+  for (uint32_t l = 0; l < 4; ++l)
+    if ((live >> l) & 1u)
+      std::memcpy(bytes + ((size_t(y) + (l >> 1)) * width + uint32_t(x) + (l & 1u)) * 4, pixels + l, 4);
 }
 
 }  // namespace pipette::pipeline

@@ -15,20 +15,9 @@
 #include "pipeline/framebuffer.hpp"
 #include "pipeline/program.hpp"
 #include "pipeline/state.hpp"
+#include "pipeline/vertex_fetch.hpp"
 
 namespace pipette::pipeline {
-
-// One vertex attribute stream, bound to the vertex shader input of the same name, or to
-// `location` when no input has that name (or the name is empty).
-struct AttributeStream {
-  std::string name;
-  int32_t location = -1;
-  uint32_t components = 4;
-  bool integer = false;             // values are int bits (ivec inputs); else floats
-  uint32_t divisor = 0;             // instanced: element instance / divisor (glVertexAttribDivisor)
-  std::vector<float> floats;        // vertexCount * components
-  std::vector<int32_t> ints;        // when integer
-};
 
 // Uniform block bytes for one stage, laid out per that stage's reflection (UniformData).
 struct UniformBinding {

@@ -20,19 +20,6 @@ uint32_t floatBits(float f) {
 
 }  // namespace
 
-VertexAttribute VertexAttribute::fromFloats(int32_t location, uint32_t components, const std::vector<float>& values) {
-  VertexAttribute a;
-  a.location = location;
-  a.components = components;
-  a.setFloats(values);
-  return a;
-}
-
-void VertexAttribute::setFloats(std::span<const float> values) {
-  words.resize(values.size());
-  std::transform(values.begin(), values.end(), words.begin(), floatBits);
-}
-
 const VaryingSlot* VertexOutputLayout::findLocation(int32_t location) const {
   for (const VaryingSlot& v : varyings)
     if (v.location == location) return &v;

@@ -4,27 +4,15 @@
 #pragma once
 #include <cstdint>
 #include <memory>
-#include <span>
 #include <string>
 #include <vector>
 
 #include "interpreter/batch.hpp"
 #include "interpreter/module.hpp"
 #include "pipeline/clipper.hpp"
+#include "pipeline/vertex_fetch.hpp"
 
 namespace pipette::pipeline {
-
-// One vertex attribute stream: `components` 32-bit words a vertex (float bits, or int bits for
-// integer inputs). Components the shader reads beyond them default to (0, 0, 0, 1), as in GL.
-struct VertexAttribute {
-  int32_t location = 0;
-  uint32_t components = 4;
-  uint32_t divisor = 0;         // glVertexAttribDivisor: 0 per vertex, n: advances every n instances
-  std::vector<uint32_t> words;  // vertexCount * components
-  static VertexAttribute fromFloats(int32_t location, uint32_t components, const std::vector<float>& values);
-  // `words` become the float bits of `values`, reusing their capacity.
-  void setFloats(std::span<const float> values);
-};
 
 // Where a vertex output landed in the record: `words` words from `offset`.
 struct VaryingSlot {
