@@ -39,6 +39,8 @@ find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(GTest REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)         # the command lines of pipette and the benchmarks
+find_package(nlohmann_json CONFIG REQUIRED)  # JSON output (pipette-bench)
 
 # Includes are rooted at the repository root: #include "interpreter/module.hpp".
 include_directories(${CMAKE_SOURCE_DIR})

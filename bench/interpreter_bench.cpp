@@ -1,30 +1,67 @@
 // pipette-interp-bench: the interpreter alone on one fragment shader (default: the
 // Blinn-Phong shader of shaders/examples/phong.frag, optimized as `pipette render` runs it),
-// batches of 16 invocations with varied inputs, no rasterizer. Prints ns per invocation;
+// batches of kLanes invocations with varied inputs, no rasterizer. Prints ns per invocation;
 // bench/callgrind_interpreter.sh runs it under callgrind for instructions per invocation.
-// Usage: pipette-interp-bench [FRAG] [--invocations N] [--unoptimized]
+// Usage: pipette-interp-bench [FRAG] [--invocations N] [--unoptimized] (--help describes them)
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "frontend/glsl_compiler.hpp"
 #include "frontend/uniform_data.hpp"
 #include "interpreter/batch.hpp"
 
-int main(int argc, char** argv) {
-  using namespace pipette;
+namespace {
+
+using namespace pipette;
+
+struct BenchArgs {
   std::string path = std::string(PIPETTE_SOURCE_DIR) + "/shaders/examples/phong.frag";
   uint64_t invocations = 16'000'000;
-  bool optimize = true;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a == "--invocations" && i + 1 < argc) invocations = std::stoull(argv[++i]);
-    else if (a == "--unoptimized") optimize = false;
-    else path = a;
+  bool unoptimized = false;
+};
+
+// The command line into `a`; an exit status when the program should stop here (0 after
+// --help, 2 for a mistake).
+std::optional<int> parseArgs(int argc, char** argv, BenchArgs& a) {
+  CLI::App app("pipette-interp-bench: the interpreter alone on one fragment shader, in batches of kLanes\n"
+               "invocations with varied inputs; prints ns per invocation.",
+               "pipette-interp-bench");
+  app.add_option("FRAG", a.path, "the fragment shader (default shaders/examples/phong.frag)")->type_name("");
+  app.add_option("--invocations", a.invocations, "how many to run, in whole batches (default 16000000)")->type_name("N");
+  app.add_flag("--unoptimized", a.unoptimized, "run the shader as glslang emits it, without spirv-opt");
+  try {
+    app.parse(argc, argv);
+    if (a.invocations < interp::kLanes)
+      throw CLI::ValidationError("--invocations", "takes at least one batch, " + std::to_string(interp::kLanes));
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "pipette-interp-bench: %s\n(`pipette-interp-bench --help` lists the options)\n", e.what());
+    return 2;
   }
+  return std::nullopt;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  BenchArgs args;
+  if (std::optional<int> status = parseArgs(argc, argv, args)) return *status;
+  const std::string& path = args.path;
+  const uint64_t invocations = args.invocations;
+  const bool optimize = !args.unoptimized;
   std::ifstream in(path);
+  if (!in) {
+    std::fprintf(stderr, "%s: error: cannot read the file\n", path.c_str());
+    return 1;
+  }
   std::stringstream text;
   text << in.rdbuf();
   frontend::CompiledShader shader =

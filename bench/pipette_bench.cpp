@@ -3,8 +3,8 @@
 // the same run, and reports milliseconds per frame, their ratio, and how many pixels differ.
 // llvmpipe runs in a forked child per configuration, since LP_NUM_THREADS is read once per
 // process. Frame times are the median and the minimum of --frames frames after a warm-up one.
-// Usage: pipette-bench [--scene flat|gouraud|phong] [--tris N] [--threads N]
-// [--size WxH] [--frames N] [--json] [--no-llvmpipe]; no selection runs every configuration.
+// `pipette-bench --help` lists the options (--scene, --tris, --threads, --size, --frames, --json,
+// --no-llvmpipe); with no selection every configuration runs.
 #include <sched.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -12,15 +12,19 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <malloc.h>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "bench/allocation_counter.hpp"
@@ -269,24 +273,38 @@ void pinToCpus(const cpu_set_t& allowed, unsigned threads) {
   if (taken) sched_setaffinity(0, sizeof set, &set);
 }
 
-bool parseArgs(int argc, char** argv, std::vector<Config>& out, bool& json, bool& withLlvmpipe) {
-  std::vector<std::string> scenes = {"flat", "gouraud", "phong"};
-  std::vector<uint32_t> tris = {2000, 50000, 500000}, threads = {1, 2};
+// The command line: by default every scene, triangle count and thread count.
+struct BenchArgs {
+  std::optional<std::string> scene;
+  std::optional<uint32_t> tris, threads;
+  std::string size;
   Config base;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
-    if (a == "--scene") scenes = {next()};
-    else if (a == "--tris") tris = {uint32_t(std::stoul(next()))};
-    else if (a == "--threads") threads = {uint32_t(std::stoul(next()))};
-    else if (a == "--frames") base.frames = uint32_t(std::stoul(next()));
-    else if (a == "--size") {
-      std::string v = next();
-      if (std::sscanf(v.c_str(), "%ux%u", &base.width, &base.height) != 2) return false;
-    } else if (a == "--json") json = true;
-    else if (a == "--no-llvmpipe") withLlvmpipe = false;
-    else return false;
-  }
+  bool json = false, noLlvmpipe = false;
+};
+
+void addOptions(CLI::App& app, BenchArgs& a) {
+  app.add_option("--scene", a.scene, "one scene (default: all)")
+      ->check(CLI::IsMember({"flat", "gouraud", "phong"}).description(""))
+      ->type_name("flat|gouraud|phong");
+  app.add_option("--tris", a.tris, "about this many triangles (default: 2000, 50000 and 500000)")->type_name("N");
+  app.add_option("--threads", a.threads, "Pipette's and llvmpipe's threads (default: 1, then 2)")
+      ->check(CLI::Range(1, 256).description(""))
+      ->type_name("N");
+  app.add_option("--size", a.size, "the target in pixels (default 1024x1024)")->type_name("WxH");
+  app.add_option("--frames", a.base.frames, "timed frames after the warm-up (default 5)")->type_name("N");
+  app.add_flag("--json", a.json, "one JSON object a configuration, a line each");
+  app.add_flag("--no-llvmpipe", a.noLlvmpipe, "Pipette alone");
+}
+
+// Every configuration the options select. Throws CLI::ValidationError for a bad --size.
+std::vector<Config> configsOf(const BenchArgs& a) {
+  Config base = a.base;
+  if (!a.size.empty() && std::sscanf(a.size.c_str(), "%ux%u", &base.width, &base.height) != 2)
+    throw CLI::ValidationError("--size", "takes WIDTHxHEIGHT, like 1024x1024 (got '" + a.size + "')");
+  std::vector<std::string> scenes = a.scene ? std::vector<std::string>{*a.scene} : std::vector<std::string>{"flat", "gouraud", "phong"};
+  std::vector<uint32_t> tris = a.tris ? std::vector<uint32_t>{*a.tris} : std::vector<uint32_t>{2000, 50000, 500000};
+  std::vector<uint32_t> threads = a.threads ? std::vector<uint32_t>{*a.threads} : std::vector<uint32_t>{1, 2};
+  std::vector<Config> out;
   for (const std::string& sc : scenes)
     for (uint32_t t : tris)
       for (uint32_t th : threads) {
@@ -296,19 +314,54 @@ bool parseArgs(int argc, char** argv, std::vector<Config>& out, bool& json, bool
         c.threads = th;
         out.push_back(c);
       }
-  return true;
+  return out;
+}
+
+// One configuration's figures, as a JSON line (times to 0.01 ms) or a table row.
+void printResult(bool json, const Config& c, const Scene& s, const Measurement& p, const Measurement& l,
+                 uint64_t mismatch) {
+  const double ratio = l.ms > 0 ? p.ms / l.ms : 0, ratioMin = l.minMs > 0 ? p.minMs / l.minMs : 0;
+  if (!json) {
+    std::printf("%-8s %8zu %7u %12.2f %12.2f %7.2f %9.2f %10llu %12.1f\n", c.scene.c_str(), s.mesh.triangleCount(),
+                c.threads, p.ms, l.ms, ratio, ratioMin, (unsigned long long)mismatch, p.allocationsPerFrame);
+    return;
+  }
+  // Divided, not multiplied, by the scale: 4151 / 100.0 is the double that prints as 41.51.
+  auto rounded = [](double v, double scale) { return std::round(v * scale) / scale; };
+  nlohmann::ordered_json line = {{"scene", c.scene},
+                                 {"tris", s.mesh.triangleCount()},
+                                 {"threads", c.threads},
+                                 {"pipette_ms", rounded(p.ms, 100)},
+                                 {"llvmpipe_ms", rounded(l.ms, 100)},
+                                 {"ratio", rounded(ratio, 100)},
+                                 {"mismatched_pixels", mismatch},
+                                 {"pipette_peak_rss_mb", rounded(p.peakRssKb / 1024.0, 10)},
+                                 {"pipette_allocations_per_frame", rounded(p.allocationsPerFrame, 10)},
+                                 {"pipette_min_ms", rounded(p.minMs, 100)},
+                                 {"llvmpipe_min_ms", rounded(l.minMs, 100)},
+                                 {"ratio_min", rounded(ratioMin, 100)}};
+  std::printf("%s\n", line.dump().c_str());
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  CLI::App app("pipette-bench: the reference scene rendered by Pipette and by Mesa's llvmpipe in the same run;\n"
+               "milliseconds per frame, their ratio, and how many pixels differ.",
+               "pipette-bench");
+  BenchArgs args;
+  addOptions(app, args);
   std::vector<Config> configs;
-  bool json = false, withLlvmpipe = true;
-  if (!parseArgs(argc, argv, configs, json, withLlvmpipe)) {
-    std::fprintf(stderr, "usage: pipette-bench [--scene flat|gouraud|phong] [--tris N] [--threads N] "
-                         "[--size WxH] [--frames N] [--json] [--no-llvmpipe]\n");
+  try {
+    app.parse(argc, argv);
+    configs = configsOf(args);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "pipette-bench: %s\n(`pipette-bench --help` lists the options)\n", e.what());
     return 2;
   }
+  const bool json = args.json, withLlvmpipe = !args.noLlvmpipe;
   if (!json)
     std::printf("%-8s %8s %7s %12s %12s %7s %9s %10s %12s\n", "scene", "tris", "threads", "pipette ms", "llvmpipe ms",
                 "ratio", "min ratio", "mismatch", "allocs/frame");
@@ -323,19 +376,7 @@ int main(int argc, char** argv) {
     if (!p.error.empty()) { std::fprintf(stderr, "pipette: %s\n", p.error.c_str()); return 1; }
     if (!l.error.empty()) std::fprintf(stderr, "llvmpipe: %s\n", l.error.c_str());
     uint64_t mismatch = withLlvmpipe && l.error.empty() ? mismatchedPixels(p.pixels, l.pixels) : 0;
-    double ratio = l.ms > 0 ? p.ms / l.ms : 0;
-    double ratioMin = l.minMs > 0 ? p.minMs / l.minMs : 0;
-    if (json)
-      std::printf("{\"scene\": \"%s\", \"tris\": %zu, \"threads\": %u, \"pipette_ms\": %.2f, \"llvmpipe_ms\": %.2f, "
-                  "\"ratio\": %.2f, \"mismatched_pixels\": %llu, \"pipette_peak_rss_mb\": %.1f, "
-                  "\"pipette_allocations_per_frame\": %.1f, \"pipette_min_ms\": %.2f, \"llvmpipe_min_ms\": %.2f, "
-                  "\"ratio_min\": %.2f}\n",
-                  c.scene.c_str(), s.mesh.triangleCount(), c.threads, p.ms, l.ms, ratio,
-                  (unsigned long long)mismatch, p.peakRssKb / 1024.0, p.allocationsPerFrame, p.minMs, l.minMs,
-                  ratioMin);
-    else
-      std::printf("%-8s %8zu %7u %12.2f %12.2f %7.2f %9.2f %10llu %12.1f\n", c.scene.c_str(), s.mesh.triangleCount(),
-                  c.threads, p.ms, l.ms, ratio, ratioMin, (unsigned long long)mismatch, p.allocationsPerFrame);
+    printResult(json, c, s, p, l, mismatch);
     std::fflush(stdout);
   }
   return 0;

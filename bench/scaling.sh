@@ -11,7 +11,7 @@ for _ in $(seq "$runs"); do
   for threads in 1 2; do
     "$bin" --scene "$scene" --tris "$tris" --threads "$threads" --frames 9 --no-llvmpipe --json
   done
-done | sed -n 's/.*"threads": \([0-9]*\),.*"pipette_min_ms": \([0-9.]*\),.*/\1 \2/p' |
+done | sed -n 's/.*"threads": *\([0-9]*\),.*"pipette_min_ms": *\([0-9.]*\),.*/\1 \2/p' |
   awk -v scene="$scene" -v tris="$tris" '
     { if (!($1 in best) || $2 < best[$1]) best[$1] = $2 }
     END { printf "%s %s triangles: 1 thread %.2f ms, 2 threads %.2f ms, %.2fx\n", scene, tris, best[1], best[2], best[1] / best[2] }'

@@ -1,15 +1,54 @@
-// The commands of the `pipette` tool. Each is defined in its own <name>_command.cpp and
-// receives the arguments after the command name.
+// The commands of the `pipette` tool, on CLI11. Each lives in its own <name>_command.cpp, whose
+// add<Name>Command() adds the subcommand to the tool's CLI::App (name, description, options,
+// so --help comes generated) and returns what runs it once the command line has parsed. A new
+// command is its file, its declaration and its entry in kCommands below.
 #pragma once
+#include <charconv>
+#include <functional>
+#include <optional>
+#include <stdexcept>
 #include <string>
-#include <vector>
+#include <string_view>
+
+#include <CLI/CLI.hpp>
 
 namespace pipette::cli {
 
-using Args = std::vector<std::string>;
+struct Command {
+  CLI::App* subcommand = nullptr;
+  // Runs the command on the parsed line: the exit status, 0 or 1 (an error in the user's
+  // files, or a run that failed). A mistake in the line itself throws UsageError.
+  std::function<int()> run;
+};
 
-int runCompile(const Args& args);  // compile_command.cpp
-int runRender(const Args& args);   // render_command.cpp
-int runShaderTest(const Args& args);  // shader_test_command.cpp
+// A mistake on the command line that a command finds itself (a value of the wrong form, files
+// that do not go together). main prints "pipette <command>: <what()>" and a pointer to the
+// command's --help, and exits 2, as for the mistakes CLI11 finds.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+Command addCompileCommand(CLI::App& app);     // compile_command.cpp
+Command addRenderCommand(CLI::App& app);      // render_command.cpp
+Command addShaderTestCommand(CLI::App& app);  // shader_test_command.cpp
+
+// Every command, in the order `pipette --help` lists them.
+inline constexpr Command (*kCommands[])(CLI::App&) = {addCompileCommand, addRenderCommand, addShaderTestCommand};
+
+// A command-line number: the whole text, in the C locale's notation ("1.5", "-2", "1e3").
+inline bool parseNumber(std::string_view text, double& out) {
+  if (text.empty()) return false;
+  const char* end = text.data() + text.size();
+  auto [ptr, ec] = std::from_chars(text.data(), end, out);
+  return ec == std::errc() && ptr == end;
+}
+
+// A whole number from `min` to `max` (a thread or job count), else nothing.
+inline std::optional<unsigned> parseCount(std::string_view text, unsigned min, unsigned max) {
+  double n = 0;
+  if (!parseNumber(text, n) || n < min || n > max || n != double(unsigned(n))) return std::nullopt;
+  return unsigned(n);
+}
 
 }  // namespace pipette::cli

@@ -1,8 +1,9 @@
 // `pipette compile FILE [FILE] [--stage vert|frag] [--disasm] [--reflect] [--optimize]`:
 // compiles one shader, or a vertex + fragment pair which is also link-checked; diagnostics go to
-// stderr in clang style; exit 1 on any error.
+// stderr in clang style; exit 1 on any error in the shaders, 2 on a bad command line.
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -20,42 +21,43 @@ namespace {
 
 namespace fe = pipette::frontend;
 
-constexpr const char* kUsage =
-    "usage: pipette compile FILE [FILE] [--stage vert|frag] [--disasm] [--reflect] [--optimize]\n"
-    "\n"
+constexpr const char* kDescription =
+    "compile GLSL to SPIR-V; print diagnostics, disassembly, reflection\n"
     "Compiles GLSL to SPIR-V and prints diagnostics (file:line:col). With two files, the first\n"
     "vertex and one fragment shader are also link-checked. The stage comes from the extension\n"
-    "(.vert .vs .vsh / .frag .fs .fsh); use --stage for others (.glsl).\n"
-    "  --disasm    print the SPIR-V disassembly\n"
-    "  --reflect   print inputs, outputs, uniforms (with offsets) and samplers\n"
-    "  --optimize  run spirv-opt's performance passes (as `pipette render` may)\n";
+    "(.vert .vs .vsh / .frag .fs .fsh); use --stage for others (.glsl).\n";
 
 struct CompileArgs {
   std::vector<std::string> files;
+  std::string stageName;
   std::optional<fe::ShaderStage> stage;
-  bool disasm = false, reflect = false, optimize = false, help = false;
+  bool disasm = false, reflect = false, optimize = false;
 };
 
-bool parseArgs(const Args& args, CompileArgs& out) {
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--disasm") out.disasm = true;
-    else if (a == "--reflect") out.reflect = true;
-    else if (a == "--optimize") out.optimize = true;
-    else if (a == "--help" || a == "-h") out.help = true;
-    else if (a == "--stage" || a.starts_with("--stage=")) {
-      std::string value = a == "--stage" ? (i + 1 < args.size() ? args[++i] : "") : a.substr(8);
-      out.stage = fe::stageFromName(value);
-      if (!out.stage) return std::fprintf(stderr, "pipette compile: --stage takes 'vert' or 'frag', not '%s'\n", value.c_str()), false;
-    } else if (a.starts_with("--")) {
-      return std::fprintf(stderr, "pipette compile: unknown option '%s'\n%s", a.c_str(), kUsage), false;
-    } else {
-      out.files.push_back(a);
-    }
+// Stage of file `index`: its extension, else --stage, else (for a pair) vertex then fragment.
+std::optional<fe::ShaderStage> stageFor(const CompileArgs& a, size_t index) {
+  if (auto s = fe::stageFromPath(a.files[index])) return s;
+  if (a.stage && a.files.size() == 1) return a.stage;
+  if (a.files.size() == 2) return index == 0 ? fe::ShaderStage::Vertex : fe::ShaderStage::Fragment;
+  return std::nullopt;
+}
+
+// The files and the stage option, checked before anything is read: one or two files whose
+// stages are known, and one of each stage for a pair.
+void checkArgs(CompileArgs& a) {
+  if (a.files.empty() || a.files.size() > 2)
+    throw UsageError("give one shader, or a vertex and a fragment shader to link (got " + std::to_string(a.files.size()) +
+                     " files)");
+  if (!a.stageName.empty()) {
+    a.stage = fe::stageFromName(a.stageName);
+    if (!a.stage) throw UsageError("--stage takes 'vert' or 'frag', not '" + a.stageName + "'");
   }
-  if (!out.help && (out.files.empty() || out.files.size() > 2))
-    return std::fprintf(stderr, "%s", kUsage), false;
-  return true;
+  for (size_t i = 0; i < a.files.size(); ++i)
+    if (!stageFor(a, i))
+      throw UsageError(a.files[i] + ": cannot tell the shader stage from the file name; use --stage vert or --stage frag");
+  if (a.files.size() == 2 && *stageFor(a, 0) == *stageFor(a, 1))
+    throw UsageError("'" + a.files[0] + "' and '" + a.files[1] + "' are both " + fe::stageName(*stageFor(a, 0)) +
+                     " shaders; give one vertex and one fragment shader");
 }
 
 std::optional<std::string> readFile(const std::string& path) {
@@ -67,22 +69,8 @@ std::optional<std::string> readFile(const std::string& path) {
   return s.str();
 }
 
-// Stage of file `index`: its extension, else --stage, else (for a pair) vertex then fragment.
-std::optional<fe::ShaderStage> stageFor(const CompileArgs& a, size_t index) {
-  if (auto s = fe::stageFromPath(a.files[index])) return s;
-  if (a.stage && a.files.size() == 1) return a.stage;
-  if (a.files.size() == 2) return index == 0 ? fe::ShaderStage::Vertex : fe::ShaderStage::Fragment;
-  return std::nullopt;
-}
-
 bool compileOne(const CompileArgs& a, size_t index, fe::CompiledShader& out) {
   const std::string& path = a.files[index];
-  std::optional<fe::ShaderStage> stage = stageFor(a, index);
-  if (!stage) {
-    std::fprintf(stderr, "%s: error: cannot tell the shader stage from the file name; use --stage vert or --stage frag\n",
-                 path.c_str());
-    return false;
-  }
   std::optional<std::string> text = readFile(path);
   if (!text) {
     std::fprintf(stderr, "%s: error: cannot read the file (does it exist, and may you read it?)\n", path.c_str());
@@ -90,7 +78,7 @@ bool compileOne(const CompileArgs& a, size_t index, fe::CompiledShader& out) {
   }
   fe::CompileOptions options;
   options.optimize = a.optimize;
-  out = fe::compileShader({path, *text, *stage}, options);
+  out = fe::compileShader({path, *text, *stageFor(a, index)}, options);
   std::fputs(fe::formatDiagnostics(out.diagnostics).c_str(), stderr);
   return out.ok;
 }
@@ -105,21 +93,12 @@ void printLinks(const fe::LinkResult& link) {
   }
 }
 
-}  // namespace
-
-int runCompile(const Args& args) {
-  CompileArgs a;
-  if (!parseArgs(args, a)) return 1;
-  if (a.help) return std::printf("%s", kUsage), 0;
+int runCompile(CompileArgs& a) {
+  checkArgs(a);
   std::vector<fe::CompiledShader> shaders(a.files.size());
   bool ok = true;
   for (size_t i = 0; i < a.files.size(); ++i) ok = compileOne(a, i, shaders[i]) && ok;
   if (!ok) return 1;
-  if (shaders.size() == 2 && shaders[0].stage == shaders[1].stage) {
-    std::fprintf(stderr, "pipette compile: '%s' and '%s' are both %s shaders; give one vertex and one fragment shader\n",
-                 a.files[0].c_str(), a.files[1].c_str(), fe::stageName(shaders[0].stage));
-    return 1;
-  }
   std::optional<fe::LinkResult> link;
   if (shaders.size() == 2) {
     bool vertexFirst = shaders[0].stage == fe::ShaderStage::Vertex;
@@ -134,6 +113,21 @@ int runCompile(const Args& args) {
   if (a.reflect && link) printLinks(*link);
   if (!a.disasm && !a.reflect) std::printf("ok\n");
   return 0;
+}
+
+}  // namespace
+
+Command addCompileCommand(CLI::App& app) {
+  auto a = std::make_shared<CompileArgs>();
+  CLI::App* c = app.add_subcommand("compile", kDescription);
+  c->footer("Exit status: 0 when the shaders compile (and link), 1 on an error in them or a file that\n"
+            "cannot be read, 2 on a bad command line.");
+  c->add_option("FILE", a->files, "a vertex or fragment shader; two files are a pair")->type_name("");
+  c->add_option("--stage", a->stageName, "the stage of a file whose extension does not tell it")->type_name("vert|frag");
+  c->add_flag("--disasm", a->disasm, "print the SPIR-V disassembly");
+  c->add_flag("--reflect", a->reflect, "print inputs, outputs, uniforms (with offsets) and samplers");
+  c->add_flag("--optimize", a->optimize, "run spirv-opt's performance passes (as `pipette render` may)");
+  return {c, [a] { return runCompile(*a); }};
 }
 
 }  // namespace pipette::cli

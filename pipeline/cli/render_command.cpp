@@ -1,21 +1,21 @@
 // `pipette render`: the built-in demo (no files), a vertex + fragment pair on a mesh, a
 // fragment-only shader (Shadertoy or Book of Shaders) on a full-screen quad, or a scene file,
 // with textures bound to samplers by name or by position; writes the image and any teaching
-// views asked for. Diagnostics go to stderr, the names of
-// the files written to stdout; exit 1 on any error, 2 on a bad command line.
+// views asked for. Diagnostics go to stderr, the names of the files written to stdout; exit 1
+// on any error, 2 on a bad command line.
 #include <cctype>
-#include <charconv>
 #include <chrono>
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <string>
 #include <tuple>
 #include <vector>
 
 #include "frontend/shader_source.hpp"
+#include "pipeline/assets/image_io.hpp"
 #include "pipeline/cli/commands.hpp"
 #include "pipeline/scene/demo.hpp"
-#include "pipeline/assets/image_io.hpp"
 #include "pipeline/scene/scene_file.hpp"
 #include "pipeline/scene/scene_presets.hpp"
 #include "pipeline/scene/scene_renderer.hpp"
@@ -29,64 +29,37 @@ namespace {
 namespace fe = pipette::frontend;
 namespace pl = pipette::pipeline;
 
-constexpr const char* kUsage =
-    "usage: pipette render                              the built-in demo (flat, Gouraud, Phong)\n"
-    "       pipette render VERT FRAG [--mesh M]         a shader pair on a mesh\n"
-    "       pipette render FRAG                         a fragment-only shader (Shadertoy or Book of Shaders)\n"
-    "       pipette render SCENE.toml                   a scene file (docs/scene-format.md)\n"
-    "       ... IMAGE.png|.jpg ...                      images after the shaders bind u_tex0, u_tex1, ...\n"
-    "                                                   (and iChannel0..3 for Shadertoy); a FILE.obj is the mesh\n"
-    "options:\n"
-    "  -o, --output FILE        the image to write (default pipette-demo.png for the demo, else\n"
-    "                           pipette-render.png); an existing file is replaced\n"
-    "  --mesh M                 sphere (default), cube, torus, plane, or FILE.obj\n"
-    "  --size WxH               image size in pixels (default 800x600; the demo 1200x400)\n"
-    "  --set NAME=V[,V...]      set a uniform (repeatable; matrices column by column; true/false)\n"
-    "  --texture NAME=IMAGE[,OPTION...]\n"
-    "                           bind a PNG/JPEG (or checkerboard, rgbw, uv) to sampler NAME (repeatable;\n"
-    "                           NAME[i] for an array element); options: a filter, a wrap mode, srgb,\n"
-    "                           border=R:G:B:A. Cube maps are strips of six faces +X -X +Y -Y +Z -Z\n"
-    "  --filter F               default filter: nearest, linear, trilinear (default), or a GL name\n"
-    "  --wrap W                 default wrap: repeat (default), mirrored_repeat, clamp_to_edge, clamp_to_border\n"
-    "  --time SECONDS           the time uniforms (uTime, u_time, iTime; default 0)\n"
-    "  --mouse X,Y              the mouse uniforms, in pixels from the bottom-left\n"
-    "  --threads N              shading threads (default: all cores; the image is the same)\n"
-    "  --dump-depth FILE        the depth buffer as a grey image (near bright, far dark)\n"
-    "  --dump-wireframe FILE    the image with every triangle's edges drawn over it\n"
-    "  --dump-overdraw FILE     fragments shaded per pixel as a heat map with a legend\n"
-    "  --optimize               run spirv-opt on the shaders first (faster, same picture)\n"
-    "  --list-uniforms          the uniforms and attributes pipette feeds, and exit\n";
+constexpr const char* kDescription =
+    "render shaders to a PNG: the demo, VERT FRAG, a fragment-only shader, a scene\n"
+    "  pipette render                    the built-in demo (flat, Gouraud, Phong)\n"
+    "  pipette render VERT FRAG          a shader pair on a mesh (--mesh)\n"
+    "  pipette render FRAG               a fragment-only shader (Shadertoy or Book of Shaders)\n"
+    "  pipette render SCENE.toml         a scene file (docs/scene-format.md)\n"
+    "  ... IMAGE.png|.jpg ...            images after the shaders bind u_tex0, u_tex1, ...\n"
+    "                                    (and iChannel0..3 for Shadertoy); a FILE.obj is the mesh\n";
 
+// The options as typed, and what they mean once checked (checkArgs).
 struct RenderArgs {
-  std::vector<std::string> files;
+  std::vector<std::string> positional;  // shaders or a scene, images and a mesh, as given
   std::string output, depthPath, wireframePath, overdrawPath, meshName;
+  std::string sizeText, timeText, mouseText, threadsText, filter, wrap;
+  std::vector<std::string> setTexts, textureArgs;
+  bool optimize = false, listUniforms = false;
+  // Checked:
+  std::vector<std::string> files, images;  // shader or scene files; positional images
   std::optional<std::pair<uint32_t, uint32_t>> size;
   std::vector<pl::UniformSetting> sets;
-  std::vector<std::string> textureArgs, images;  // --texture values; positional images
-  std::optional<std::string> filter, wrap;
   std::optional<float> time;
   std::optional<glm::vec2> mouse;
   unsigned threads = 0;
-  bool optimize = false, listUniforms = false, help = false;
 };
 
-bool usageError(const std::string& message) {
-  std::fprintf(stderr, "pipette render: %s\n(`pipette render --help` lists the options)\n", message.c_str());
-  return false;
-}
-
-bool parseNumber(std::string_view text, double& out) {
-  if (text.empty()) return false;
-  const char* end = text.data() + text.size();
-  auto [ptr, ec] = std::from_chars(text.data(), end, out);
-  return ec == std::errc() && ptr == end;
-}
-
 // "uTint=1,0.5,0" -> name and values; true/false are 1/0.
-bool parseSet(const std::string& text, pl::UniformSetting& s) {
+pl::UniformSetting parseSet(const std::string& text) {
   size_t eq = text.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
-    return usageError("--set takes NAME=V[,V...], like --set uTint=1,0.5,0 (got '" + text + "')");
+    throw UsageError("--set takes NAME=V[,V...], like --set uTint=1,0.5,0 (got '" + text + "')");
+  pl::UniformSetting s;
   s.name = text.substr(0, eq);
   s.argument = "--set " + text;
   std::string_view rest = std::string_view(text).substr(eq + 1);
@@ -95,59 +68,31 @@ bool parseSet(const std::string& text, pl::UniformSetting& s) {
     std::string_view item = rest.substr(0, comma);
     double v = 0;
     if (item == "true" || item == "false") v = item == "true" ? 1 : 0;
-    else if (!parseNumber(item, v)) return usageError("--set " + s.name + ": '" + std::string(item) + "' is not a number");
+    else if (!parseNumber(item, v)) throw UsageError("--set " + s.name + ": '" + std::string(item) + "' is not a number");
     s.values.push_back(v);
     s.allIntegers = s.allIntegers && v == double(int64_t(v));
     if (comma == std::string_view::npos) break;
     rest = rest.substr(comma + 1);
   }
-  return true;
+  return s;
 }
 
-bool parseSize(const std::string& text, RenderArgs& a) {
+std::pair<uint32_t, uint32_t> parseSize(const std::string& text) {
   size_t x = text.find_first_of("xX");
   double w = 0, h = 0;
   if (x == std::string::npos || !parseNumber(text.substr(0, x), w) || !parseNumber(text.substr(x + 1), h) ||
       w != double(int64_t(w)) || h != double(int64_t(h)))
-    return usageError("--size takes WIDTHxHEIGHT in pixels, like --size 800x600 (got '" + text + "')");
-  if (w < 1 || h < 1 || w > 16384 || h > 16384)
-    return usageError("--size " + text + ": each side must be 1 to 16384 pixels");
-  a.size = std::pair{uint32_t(w), uint32_t(h)};
-  return true;
+    throw UsageError("--size takes WIDTHxHEIGHT in pixels, like --size 800x600 (got '" + text + "')");
+  if (w < 1 || h < 1 || w > 16384 || h > 16384) throw UsageError("--size " + text + ": each side must be 1 to 16384 pixels");
+  return {uint32_t(w), uint32_t(h)};
 }
 
-bool parseMouse(const std::string& text, RenderArgs& a) {
+glm::vec2 parseMouse(const std::string& text) {
   size_t comma = text.find(',');
   double x = 0, y = 0;
   if (comma == std::string::npos || !parseNumber(text.substr(0, comma), x) || !parseNumber(text.substr(comma + 1), y))
-    return usageError("--mouse takes X,Y in pixels, like --mouse 400,300 (got '" + text + "')");
-  a.mouse = glm::vec2(float(x), float(y));
-  return true;
-}
-
-// One option that takes a value ("--size 800x600" or "--size=800x600").
-bool parseValueOption(const std::string& name, const std::string& value, RenderArgs& a) {
-  double n = 0;
-  if (name == "-o" || name == "--output") a.output = value;
-  else if (name == "--mesh") a.meshName = value;
-  else if (name == "--size") return parseSize(value, a);
-  else if (name == "--mouse") return parseMouse(value, a);
-  else if (name == "--dump-depth") a.depthPath = value;
-  else if (name == "--dump-wireframe") a.wireframePath = value;
-  else if (name == "--dump-overdraw") a.overdrawPath = value;
-  else if (name == "--set") return a.sets.emplace_back(), parseSet(value, a.sets.back());
-  else if (name == "--texture") a.textureArgs.push_back(value);
-  else if (name == "--filter") a.filter = value;
-  else if (name == "--wrap") a.wrap = value;
-  else if (name == "--time") {
-    if (!parseNumber(value, n)) return usageError("--time takes seconds, like --time 1.5");
-    a.time = float(n);
-  } else if (name == "--threads") {
-    if (!parseNumber(value, n) || n < 1 || n > 256 || n != double(int(n)))
-      return usageError("--threads takes a whole number from 1 to 256");
-    a.threads = unsigned(n);
-  }
-  return true;
+    throw UsageError("--mouse takes X,Y in pixels, like --mouse 400,300 (got '" + text + "')");
+  return glm::vec2(float(x), float(y));
 }
 
 bool isImageFile(const std::string& path) {
@@ -156,38 +101,35 @@ bool isImageFile(const std::string& path) {
   return lower.ends_with(".png") || lower.ends_with(".jpg") || lower.ends_with(".jpeg");
 }
 
-bool parseArgs(const Args& args, RenderArgs& a) {
-  static const char* kValued[] = {"-o", "--output", "--mesh", "--size", "--set", "--time", "--mouse", "--threads",
-                                  "--dump-depth", "--dump-wireframe", "--dump-overdraw", "--texture", "--filter", "--wrap"};
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    if (arg == "--help" || arg == "-h") a.help = true;
-    else if (arg == "--optimize") a.optimize = true;
-    else if (arg == "--list-uniforms") a.listUniforms = true;
-    else if (arg.starts_with("-") && arg != "-") {
-      std::string name = arg.substr(0, arg.find('=')), value;
-      bool known = false;
-      for (const char* k : kValued) known = known || name == k;
-      if (!known) return usageError("unknown option '" + arg + "'");
-      if (name.size() < arg.size()) value = arg.substr(name.size() + 1);
-      else if (i + 1 < args.size()) value = args[++i];
-      else return usageError(name + " needs a value");
-      if (!parseValueOption(name, value, a)) return false;
-    } else if (isImageFile(arg)) {
+// The values of the options, and the positional files sorted: images bind samplers in order,
+// a .obj is the mesh (glslViewer's convention), the rest are shaders or a scene file.
+void checkArgs(RenderArgs& a) {
+  for (const std::string& text : a.setTexts) a.sets.push_back(parseSet(text));
+  if (!a.sizeText.empty()) a.size = parseSize(a.sizeText);
+  if (!a.mouseText.empty()) a.mouse = parseMouse(a.mouseText);
+  double seconds = 0;
+  if (!a.timeText.empty() && !parseNumber(a.timeText, seconds)) throw UsageError("--time takes seconds, like --time 1.5");
+  if (!a.timeText.empty()) a.time = float(seconds);
+  if (!a.threadsText.empty()) {
+    std::optional<unsigned> n = parseCount(a.threadsText, 1, 256);
+    if (!n) throw UsageError("--threads takes a whole number from 1 to 256");
+    a.threads = *n;
+  }
+  for (const std::string& arg : a.positional) {
+    if (isImageFile(arg)) {
       a.images.push_back(arg);
-    } else if (arg.ends_with(".obj") || arg.ends_with(".OBJ")) {  // glslViewer: the model is positional
-      if (!a.meshName.empty()) return usageError("give one mesh (--mesh or a FILE.obj), not two");
+    } else if (arg.ends_with(".obj") || arg.ends_with(".OBJ")) {
+      if (!a.meshName.empty()) throw UsageError("give one mesh (--mesh or a FILE.obj), not two");
       a.meshName = arg;
     } else {
       a.files.push_back(arg);
     }
   }
-  if (a.files.size() > 2) return usageError("give at most two shader files (vertex, then fragment), or one scene file");
-  return true;
+  if (a.files.size() > 2) throw UsageError("give at most two shader files (vertex, then fragment), or one scene file");
 }
 
 // One --texture option word: a filter, a wrap mode, srgb, or border=R:G:B:A.
-bool applyTextureOption(const std::string& word, pl::TextureOptions& o, const std::string& argument) {
+void applyTextureOption(const std::string& word, pl::TextureOptions& o, const std::string& argument) {
   if (auto f = pl::parseTextureFilter(word)) {
     o.minFilter = f->first, o.magFilter = f->second;
   } else if (auto w = pl::parseTextureWrap(word)) {
@@ -200,36 +142,37 @@ bool applyTextureOption(const std::string& word, pl::TextureOptions& o, const st
       size_t colon = rest.find(':');
       double v = 0;
       if (!parseNumber(rest.substr(0, colon), v) || (c < 3 && colon == std::string::npos))
-        return usageError(argument + ": border takes R:G:B:A, like border=1:0:0:1");
+        throw UsageError(argument + ": border takes R:G:B:A, like border=1:0:0:1");
       o.borderColor[c] = float(v);
       rest = colon == std::string::npos ? "" : rest.substr(colon + 1);
     }
   } else {
-    return usageError(argument + ": '" + word + "' is not a filter (" + pl::kTextureFilterNames + "), a wrap mode (" +
-                      pl::kTextureWrapNames + "), srgb or border=R:G:B:A");
+    throw UsageError(argument + ": '" + word + "' is not a filter (" + pl::kTextureFilterNames + "), a wrap mode (" +
+                     pl::kTextureWrapNames + "), srgb or border=R:G:B:A");
   }
-  return true;
 }
 
 // --texture NAME=IMAGE[,OPTION...] and the positional images (u_tex0.., iChannel0..3), with
 // the --filter and --wrap defaults applied first.
-bool buildTextureSpecs(const RenderArgs& a, std::vector<pl::TextureSpec>& out) {
+std::vector<pl::TextureSpec> buildTextureSpecs(const RenderArgs& a) {
   pl::TextureOptions defaults;
-  if (a.filter && !pl::parseTextureFilter(*a.filter)) return usageError("--filter takes one of: " + std::string(pl::kTextureFilterNames));
-  if (a.filter) std::tie(defaults.minFilter, defaults.magFilter) = *pl::parseTextureFilter(*a.filter);
-  if (a.wrap && !pl::parseTextureWrap(*a.wrap)) return usageError("--wrap takes one of: " + std::string(pl::kTextureWrapNames));
-  if (a.wrap) defaults.wrap = *pl::parseTextureWrap(*a.wrap);
+  if (!a.filter.empty() && !pl::parseTextureFilter(a.filter))
+    throw UsageError("--filter takes one of: " + std::string(pl::kTextureFilterNames));
+  if (!a.filter.empty()) std::tie(defaults.minFilter, defaults.magFilter) = *pl::parseTextureFilter(a.filter);
+  if (!a.wrap.empty() && !pl::parseTextureWrap(a.wrap))
+    throw UsageError("--wrap takes one of: " + std::string(pl::kTextureWrapNames));
+  if (!a.wrap.empty()) defaults.wrap = *pl::parseTextureWrap(a.wrap);
+  std::vector<pl::TextureSpec> out;
   for (size_t i = 0; i < a.images.size(); ++i)
     for (std::string name : {"u_tex" + std::to_string(i), i < 4 ? "iChannel" + std::to_string(i) : std::string()}) {
       if (name.empty()) continue;
-      pl::TextureSpec spec{name, a.images[i], defaults, true, "", 0, 0, a.images[i]};
-      out.push_back(spec);
+      out.push_back(pl::TextureSpec{name, a.images[i], defaults, true, "", 0, 0, a.images[i]});
     }
   for (const std::string& text : a.textureArgs) {
     const std::string argument = "--texture " + text;
     size_t eq = text.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
-      return usageError("--texture takes NAME=IMAGE[,OPTION...], like --texture uTex=brick.png,nearest (got '" + text + "')");
+      throw UsageError("--texture takes NAME=IMAGE[,OPTION...], like --texture uTex=brick.png,nearest (got '" + text + "')");
     pl::TextureSpec spec{text.substr(0, eq), "", defaults, false, "", 0, 0, argument};
     std::string rest = text.substr(eq + 1);
     size_t comma = rest.find(',');
@@ -237,16 +180,12 @@ bool buildTextureSpecs(const RenderArgs& a, std::vector<pl::TextureSpec>& out) {
     while (comma != std::string::npos) {
       rest = rest.substr(comma + 1);
       comma = rest.find(',');
-      if (!applyTextureOption(rest.substr(0, comma), spec.options, argument)) return false;
+      applyTextureOption(rest.substr(0, comma), spec.options, argument);
     }
     out.push_back(spec);
   }
-  return true;
+  return out;
 }
-
-}  // namespace
-
-namespace {
 
 void listUniforms() {
   std::printf("Uniforms pipette render feeds when a shader declares them (any stage):\n\n");
@@ -264,17 +203,18 @@ void listUniforms() {
 
 bool isSceneFile(const std::string& path) { return path.ends_with(".toml"); }
 
-// The scene the files name, with the command line's size, time and mouse applied.
+// The scene the files name, with the command line's size, time and mouse applied; nothing
+// (the message printed) when a scene file is wrong.
 std::optional<pl::Scene> buildScene(const RenderArgs& a) {
   std::optional<pl::MeshSpec> mesh = pl::meshSpecFromName(a.meshName.empty() ? "sphere" : a.meshName);
-  if (!mesh) return usageError("--mesh takes sphere, cube, torus, plane or a FILE.obj (got '" + a.meshName + "')"), std::nullopt;
+  if (!mesh) throw UsageError("--mesh takes sphere, cube, torus, plane or a FILE.obj (got '" + a.meshName + "')");
   pl::Scene scene;
   if (a.files.empty()) {
     scene = a.size ? pl::makeDemoScene(a.size->first, a.size->second) : pl::makeDemoScene();
     if (!a.meshName.empty())
       for (pl::SceneObject& o : scene.objects) o.mesh = *mesh;
   } else if (a.files.size() == 1 && isSceneFile(a.files[0])) {
-    if (!a.meshName.empty()) return usageError("--mesh is for VERT FRAG; a scene file names each object's mesh"), std::nullopt;
+    if (!a.meshName.empty()) throw UsageError("--mesh is for VERT FRAG; a scene file names each object's mesh");
     try {
       scene = pl::loadSceneFile(a.files[0]);
     } catch (const pl::SceneError& e) {
@@ -283,12 +223,12 @@ std::optional<pl::Scene> buildScene(const RenderArgs& a) {
     }
   } else if (a.files.size() == 1) {
     if (fe::stageFromPath(a.files[0]) == fe::ShaderStage::Vertex)
-      return usageError("'" + a.files[0] + "' is a vertex shader; give a fragment shader too (VERT FRAG)"), std::nullopt;
+      throw UsageError("'" + a.files[0] + "' is a vertex shader; give a fragment shader too (VERT FRAG)");
     scene = pl::makeFragmentOnlyScene(a.files[0]);
   } else {
     if (fe::stageFromPath(a.files[0]) == fe::ShaderStage::Fragment &&
         fe::stageFromPath(a.files[1]) == fe::ShaderStage::Vertex)
-      return usageError("give the vertex shader first: pipette render " + a.files[1] + " " + a.files[0]), std::nullopt;
+      throw UsageError("give the vertex shader first: pipette render " + a.files[1] + " " + a.files[0]);
     scene = pl::makeShaderPairScene(a.files[0], a.files[1], *mesh);
   }
   if (a.size && !a.files.empty()) scene.width = a.size->first, scene.height = a.size->second;
@@ -325,20 +265,16 @@ bool writeImages(const RenderArgs& a, const std::string& output, const pl::Scene
   return true;
 }
 
-}  // namespace
-
-int runRender(const Args& args) {
-  RenderArgs a;
-  if (!parseArgs(args, a)) return 2;
-  if (a.help) return std::printf("%s", kUsage), 0;
+int runRender(RenderArgs& a) {
+  checkArgs(a);
   if (a.listUniforms) return listUniforms(), 0;
+  pl::SceneRenderOptions options;
+  options.textures = buildTextureSpecs(a);
   std::optional<pl::Scene> scene = buildScene(a);
   if (!scene) return 1;
-  pl::SceneRenderOptions options;
   options.threads = a.threads;
   options.optimize = a.optimize;
   options.overrides = a.sets;
-  if (!buildTextureSpecs(a, options.textures)) return 2;
   options.wireframe = !a.wireframePath.empty();
   options.overdraw = !a.overdrawPath.empty();
   pl::SceneRenderer renderer(std::move(*scene), options);
@@ -353,6 +289,46 @@ int runRender(const Args& args) {
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::string output = !a.output.empty() ? a.output : a.files.empty() ? "pipette-demo.png" : "pipette-render.png";
   return writeImages(a, output, images, seconds) ? 0 : 1;
+}
+
+}  // namespace
+
+Command addRenderCommand(CLI::App& app) {
+  auto a = std::make_shared<RenderArgs>();
+  CLI::App* c = app.add_subcommand("render", kDescription);
+  c->footer("The files written are named on stdout, diagnostics go to stderr (file:line:col).\n"
+            "Exit status: 0, 1 on an error (compile, link, uniform, scene file, a shader past its\n"
+            "instruction budget, an unwritable file), 2 on a bad command line.");
+  c->add_option("FILE", a->positional, "shaders or a scene file, then images and an .obj mesh")->type_name("");
+  c->add_option("-o,--output", a->output,
+                "the image to write (default pipette-demo.png for the demo, else\npipette-render.png); an existing file "
+                "is replaced")
+      ->type_name("FILE");
+  c->add_option("--mesh", a->meshName, "sphere (default), cube, torus, plane, or FILE.obj")->type_name("M");
+  c->add_option("--size", a->sizeText, "image size in pixels (default 800x600; the demo 1200x400)")->type_name("WxH");
+  c->add_option("--set", a->setTexts, "set a uniform (repeatable; matrices column by column; true/false)")
+      ->type_name("NAME=V[,V...]")
+      ->allow_extra_args(false);
+  c->add_option("--texture", a->textureArgs,
+                "bind a PNG/JPEG (or checkerboard, rgbw, uv) to sampler NAME (repeatable;\nNAME[i] for an array "
+                "element); options: a filter, a wrap mode, srgb,\nborder=R:G:B:A. Cube maps are strips of six faces "
+                "+X -X +Y -Y +Z -Z")
+      ->type_name("NAME=IMAGE[,OPTION...]")
+      ->allow_extra_args(false);
+  c->add_option("--filter", a->filter, "default filter: nearest, linear, trilinear (default), or a GL name")->type_name("F");
+  c->add_option("--wrap", a->wrap, "default wrap: repeat (default), mirrored_repeat, clamp_to_edge,\nclamp_to_border")
+      ->type_name("W");
+  c->add_option("--time", a->timeText, "the time uniforms (uTime, u_time, iTime; default 0)")->type_name("SECONDS");
+  c->add_option("--mouse", a->mouseText, "the mouse uniforms, in pixels from the bottom-left")->type_name("X,Y");
+  c->add_option("--threads", a->threadsText, "shading threads (default: all cores; the image is the same)")->type_name("N");
+  c->add_option("--dump-depth", a->depthPath, "the depth buffer as a grey image (near bright, far dark)")->type_name("FILE");
+  c->add_option("--dump-wireframe", a->wireframePath, "the image with every triangle's edges drawn over it")
+      ->type_name("FILE");
+  c->add_option("--dump-overdraw", a->overdrawPath, "fragments shaded per pixel as a heat map with a legend")
+      ->type_name("FILE");
+  c->add_flag("--optimize", a->optimize, "run spirv-opt on the shaders first (faster, same picture)");
+  c->add_flag("--list-uniforms", a->listUniforms, "the uniforms and attributes pipette feeds, and exit");
+  return {c, [a] { return runRender(*a); }};
 }
 
 }  // namespace pipette::cli

@@ -1,18 +1,20 @@
 // `pipette shader-test [options] FILE...`: runs piglit .shader_test files, several at once
 // on worker threads (each file renders on one thread), prints a line per file that did not
-// pass and a closing `N passed, N failed, N skipped`; exit 1 when anything failed.
+// pass and a closing `N passed, N failed, N skipped`; exit 1 when anything failed, 2 on a bad
+// command line.
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include "pipeline/cli/commands.hpp"
 #include "pipeline/assets/image_io.hpp"
+#include "pipeline/cli/commands.hpp"
 #include "pipeline/shader_test/expectations.hpp"
 #include "pipeline/shader_test/shader_test_runner.hpp"
 
@@ -23,26 +25,17 @@ namespace {
 namespace st = pipette::shader_test;
 namespace fs = std::filesystem;
 
-constexpr const char* kUsage =
-    "usage: pipette shader-test [options] FILE...\n"
-    "\n"
+constexpr const char* kDescription =
+    "run piglit .shader_test files; pass/fail/skip per file\n"
     "Runs piglit .shader_test files (shader_runner's format and semantics) and reports each\n"
     "file's result: pass, fail (every failed probe with its line), skip (a [require] Pipette\n"
-    "does not meet) or error (compile, link or runtime). Errors count as failures.\n"
-    "  --jobs N           files run in parallel (default: all cores)\n"
-    "  --list FILE        also run the paths listed in FILE, one a line (# comments)\n"
-    "  --piglit-root DIR  resolve relative paths against DIR\n"
-    "  --results FILE     write path<TAB>result<TAB>seconds<TAB>message per file (TSV)\n"
-    "  --dump-dir DIR     write each file's final framebuffer to DIR as PNG\n"
-    "  --expect FILE      compare with an expectations list (path<TAB>result<TAB>reason per\n"
-    "                     expected non-pass); exit 1 only on unexpected results, passes too\n"
-    "  --verbose          print every result and the compiler output of failures\n";
+    "does not meet) or error (compile, link or runtime). Errors count as failures.\n";
 
 struct Options {
-  std::vector<std::string> files;
+  std::vector<std::string> files, lists;
+  std::string jobsText, piglitRoot, results, dumpDir, expect;
+  bool verbose = false;
   unsigned jobs = 0;
-  std::string piglitRoot, results, dumpDir, expect;
-  bool verbose = false, help = false;
 };
 
 bool readList(const std::string& path, std::vector<std::string>& out) {
@@ -57,39 +50,16 @@ bool readList(const std::string& path, std::vector<std::string>& out) {
   return true;
 }
 
-bool parseOptions(const Args& args, Options& o) {
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](std::string& out) {
-      if (i + 1 >= args.size()) return std::fprintf(stderr, "pipette shader-test: %s needs a value\n", a.c_str()), false;
-      out = args[++i];
-      return true;
-    };
-    std::string v;
-    if (a == "--help" || a == "-h") o.help = true;
-    else if (a == "--verbose" || a == "-v") o.verbose = true;
-    else if (a == "--jobs" || a == "-j") {
-      if (!value(v)) return false;
-      o.jobs = unsigned(std::max(1, std::atoi(v.c_str())));
-    } else if (a == "--list") {
-      if (!value(v)) return false;
-      if (!readList(v, o.files)) return std::fprintf(stderr, "pipette shader-test: cannot read list '%s'\n", v.c_str()), false;
-    } else if (a == "--piglit-root") {
-      if (!value(o.piglitRoot)) return false;
-    } else if (a == "--results") {
-      if (!value(o.results)) return false;
-    } else if (a == "--dump-dir") {
-      if (!value(o.dumpDir)) return false;
-    } else if (a == "--expect") {
-      if (!value(o.expect)) return false;
-    } else if (a.starts_with("-")) {
-      return std::fprintf(stderr, "pipette shader-test: unknown option '%s'\n%s", a.c_str(), kUsage), false;
-    } else {
-      o.files.push_back(a);
-    }
+// --jobs, and the files of the --list files after the ones on the line.
+void checkOptions(Options& o) {
+  if (!o.jobsText.empty()) {
+    std::optional<unsigned> n = parseCount(o.jobsText, 1, 256);
+    if (!n) throw UsageError("--jobs takes a whole number from 1 to 256 (got '" + o.jobsText + "')");
+    o.jobs = *n;
   }
-  if (!o.help && o.files.empty()) return std::fprintf(stderr, "%s", kUsage), false;
-  return true;
+  for (const std::string& list : o.lists)
+    if (!readList(list, o.files)) throw UsageError("cannot read list '" + list + "'");
+  if (o.files.empty()) throw UsageError("give .shader_test files, or --list FILE");
 }
 
 std::string resolve(const Options& o, const std::string& path) {
@@ -103,7 +73,7 @@ std::string oneLine(std::string s) {
   return s;
 }
 
-void dumpImage(const Options& o, size_t index, const std::string& path, const st::TestResult& r) {
+void dumpImage(const Options& o, const std::string& path, const st::TestResult& r) {
   if (o.dumpDir.empty() || !r.framebuffer) return;
   std::string name = path;
   for (char& c : name)
@@ -114,7 +84,6 @@ void dumpImage(const Options& o, size_t index, const std::string& path, const st
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pipette shader-test: %s\n", e.what());
   }
-  (void)index;
 }
 
 void report(const Options& o, const std::string& shown, const st::TestResult& r) {
@@ -127,23 +96,8 @@ void report(const Options& o, const std::string& shown, const st::TestResult& r)
   if (o.verbose && !r.diagnostics.empty()) std::printf("%s", r.diagnostics.c_str());
 }
 
-int checkExpectations(const Options& o, const std::vector<st::TestResult>& results) {
-  std::string error;
-  std::optional<st::Expectations> e = st::readExpectations(o.expect, &error);
-  if (!e) return std::fprintf(stderr, "pipette shader-test: %s\n", error.c_str()), 2;
-  std::vector<std::string> unexpected = st::compareWithExpectations(*e, o.files, results);
-  for (const std::string& u : unexpected) std::printf("%s\n", u.c_str());
-  std::printf("%zu unexpected result(s) against %s\n", unexpected.size(), o.expect.c_str());
-  return unexpected.empty() ? 0 : 1;
-}
-
-}  // namespace
-
-int runShaderTest(const Args& args) {
-  Options o;
-  if (!parseOptions(args, o)) return 2;
-  if (o.help) return std::printf("%s", kUsage), 0;
-  if (!o.dumpDir.empty()) fs::create_directories(o.dumpDir);
+// Every file on `jobs` threads, each result reported as it comes.
+std::vector<st::TestResult> runFiles(const Options& o) {
   unsigned jobs = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   jobs = std::min<unsigned>(jobs, unsigned(o.files.size()));
   std::vector<st::TestResult> results(o.files.size());
@@ -154,7 +108,7 @@ int runShaderTest(const Args& args) {
   auto worker = [&]() {
     for (size_t i; (i = next++) < o.files.size();) {
       st::TestResult r = st::runShaderTestFile(resolve(o, o.files[i]), runOptions);
-      dumpImage(o, i, o.files[i], r);
+      dumpImage(o, o.files[i], r);
       r.framebuffer.reset();
       std::lock_guard<std::mutex> lock(printMutex);
       report(o, o.files[i], r);
@@ -166,25 +120,71 @@ int runShaderTest(const Args& args) {
   for (unsigned t = 1; t < jobs; ++t) threads.emplace_back(worker);
   worker();
   for (std::thread& t : threads) t.join();
+  return results;
+}
+
+bool writeResults(const Options& o, const std::vector<st::TestResult>& results) {
+  std::ofstream out(o.results);
+  if (!out) return false;
+  for (size_t i = 0; i < results.size(); ++i) {
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%.3f", results[i].seconds);
+    out << o.files[i] << '\t' << st::statusName(results[i].status) << '\t' << seconds << '\t'
+        << oneLine(results[i].message) << '\n';
+  }
+  return true;
+}
+
+int checkExpectations(const Options& o, const std::vector<st::TestResult>& results) {
+  std::string error;
+  std::optional<st::Expectations> e = st::readExpectations(o.expect, &error);
+  if (!e) return std::fprintf(stderr, "pipette shader-test: %s\n", error.c_str()), 2;
+  std::vector<std::string> unexpected = st::compareWithExpectations(*e, o.files, results);
+  for (const std::string& u : unexpected) std::printf("%s\n", u.c_str());
+  std::printf("%zu unexpected result(s) against %s\n", unexpected.size(), o.expect.c_str());
+  return unexpected.empty() ? 0 : 1;
+}
+
+int runShaderTest(Options& o) {
+  checkOptions(o);
+  if (!o.dumpDir.empty()) fs::create_directories(o.dumpDir);
+  std::vector<st::TestResult> results = runFiles(o);
   size_t passed = 0, failed = 0, skipped = 0;
   for (const st::TestResult& r : results) {
     if (r.status == st::TestStatus::Pass) ++passed;
     else if (r.status == st::TestStatus::Skip) ++skipped;
     else ++failed;
   }
-  if (!o.results.empty()) {
-    std::ofstream out(o.results);
-    if (!out) return std::fprintf(stderr, "pipette shader-test: cannot write '%s'\n", o.results.c_str()), 2;
-    for (size_t i = 0; i < results.size(); ++i) {
-      char seconds[32];
-      std::snprintf(seconds, sizeof seconds, "%.3f", results[i].seconds);
-      out << o.files[i] << '\t' << st::statusName(results[i].status) << '\t' << seconds << '\t'
-          << oneLine(results[i].message) << '\n';
-    }
-  }
+  if (!o.results.empty() && !writeResults(o, results))
+    return std::fprintf(stderr, "pipette shader-test: cannot write '%s'\n", o.results.c_str()), 2;
   std::printf("%zu passed, %zu failed, %zu skipped\n", passed, failed, skipped);
   if (!o.expect.empty()) return checkExpectations(o, results);
   return failed ? 1 : 0;
+}
+
+}  // namespace
+
+Command addShaderTestCommand(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  CLI::App* c = app.add_subcommand("shader-test", kDescription);
+  c->footer("The last line is `N passed, N failed, N skipped`.\n"
+            "Exit status: 0 when every file passed (with --expect: when every result was the expected\n"
+            "one), 1 otherwise, 2 on a bad command line or an unreadable --list or --expect file.");
+  c->add_option("FILE", o->files, "a .shader_test file")->type_name("");
+  c->add_option("-j,--jobs", o->jobsText, "files run in parallel (default: all cores)")->type_name("N");
+  c->add_option("--list", o->lists, "also run the paths listed in FILE, one a line (# comments)")
+      ->type_name("FILE")
+      ->allow_extra_args(false);
+  c->add_option("--piglit-root", o->piglitRoot, "resolve relative paths against DIR")->type_name("DIR");
+  c->add_option("--results", o->results, "write path<TAB>result<TAB>seconds<TAB>message per file (TSV)")
+      ->type_name("FILE");
+  c->add_option("--dump-dir", o->dumpDir, "write each file's final framebuffer to DIR as PNG")->type_name("DIR");
+  c->add_option("--expect", o->expect,
+                "compare with an expectations list (path<TAB>result<TAB>reason per\nexpected non-pass); exit 1 only on "
+                "unexpected results, passes too")
+      ->type_name("FILE");
+  c->add_flag("-v,--verbose", o->verbose, "print every result and the compiler output of failures");
+  return {c, [o] { return runShaderTest(*o); }};
 }
 
 }  // namespace pipette::cli
