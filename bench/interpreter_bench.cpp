@@ -3,6 +3,7 @@
 // batches of kLanes invocations with varied inputs, no rasterizer. Prints ns per invocation;
 // bench/callgrind_interpreter.sh runs it under callgrind for instructions per invocation.
 // Usage: pipette-interp-bench [FRAG] [--invocations N] [--unoptimized] (--help describes them)
+#include <bit>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -91,8 +92,8 @@ int main(int argc, char** argv) {
     bool position = v.name.find("Position") != std::string::npos;
     for (uint32_t c = 0; c < v.words; ++c)
       for (uint32_t l = 0; l < interp::kLanes; ++l)
-        batch.floats(v.memoryOffset)[c * interp::kLanes + l] =
-            (position && c == 2 ? -3.0f : 0.2f) + 0.05f * float((l * 7 + c * 3) % 11);
+        batch.words(v.memoryOffset)[c * interp::kLanes + l] =
+            std::bit_cast<uint32_t>((position && c == 2 ? -3.0f : 0.2f) + 0.05f * float((l * 7 + c * 3) % 11));
   }
   const uint64_t batches = invocations / interp::kLanes;
   auto start = std::chrono::steady_clock::now();

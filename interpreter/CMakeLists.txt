@@ -22,7 +22,8 @@ configure_file(opcode_names.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/opcode_names.cpp 
 file(GLOB INTERPRETER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/debug/*.cpp)
 add_library(pipette_interpreter STATIC ${INTERPRETER_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/opcode_names.cpp)
-# Handlers view the register file as float, int and uint words alike.
+# Handlers view the register file as float, int and uint words alike. Private: Batch hands
+# the register file out as uint32_t words only, which its users convert with std::bit_cast.
 target_compile_options(pipette_interpreter PRIVATE -fno-strict-aliasing)
 target_link_libraries(pipette_interpreter PUBLIC Threads::Threads)
 # With AVX2, transcendental functions run 8 lanes a call in glibc's libmvec.

@@ -42,13 +42,12 @@ class alignas(kCacheLine) Batch {  // aligned: see CacheLineVector
   void unbindAll();
 
   // Direct access to register-file words: component c of lane l of the variable at `offset`
-  // is words(offset)[c*kLanes + l]. Used to fill inputs and read outputs.
+  // is words(offset)[c*kLanes + l]. Used to fill inputs and read outputs. A word holds float,
+  // int or uint bits; code outside the interpreter (which alone is built with
+  // -fno-strict-aliasing) converts them with std::bit_cast, or memcpy for whole vectors, and
+  // never reads or writes them through a float pointer.
   uint32_t* words(uint32_t offset) { return regs_.data() + offset; }
-  float* floats(uint32_t offset) { return reinterpret_cast<float*>(regs_.data() + offset); }
   const uint32_t* words(uint32_t offset) const { return regs_.data() + offset; }
-  const float* floats(uint32_t offset) const {
-    return reinterpret_cast<const float*>(regs_.data() + offset);
-  }
 
   // Helper lanes (fragment quads): execute for derivatives, but their outputs are void.
   void setHelperLanes(LaneMask helpers) { helpers_ = helpers; }

@@ -1,6 +1,8 @@
-// Fragment stage: varyings into quad lanes, built-ins, one interpreter run per four quads.
+// Fragment stage: varyings into quad lanes, built-ins, one interpreter run per kQuadsPerBatch
+// quads (eight with 32-lane batches).
 #include "pipeline/fragment_stage.hpp"
 
+#include <bit>
 #include <cstring>
 #include <spirv/unified1/spirv.hpp>
 
@@ -175,7 +177,7 @@ void FragmentStage::loadLanes(const QuadBatch& b, uint32_t base, uint32_t chunks
   const float* k = coefficients_.data();
   for (size_t i = 0; i < varyings_.size(); ++i) {
     const Varying& v = varyings_[i];
-    float* dst = batch_.floats(v.memoryOffset) + base;  // component comp at dst[comp * kLanes]
+    uint32_t* dst = batch_.words(v.memoryOffset) + base;  // component comp at dst[comp * kLanes]
     if (constant_[i]) {
       for (uint32_t comp = 0; comp < v.words; ++comp, k += 3)
         for (uint32_t c = 0; c < chunks; ++c) storeAs(dst + comp * kLanes + c * kWidth, splatAs<V>(k[0]));
@@ -192,7 +194,7 @@ void FragmentStage::loadLanes(const QuadBatch& b, uint32_t base, uint32_t chunks
   }
   const uint32_t lanes = chunks * kWidth;
   if (fragCoord_) {  // GL window coordinates: pixel centres, y up from the bottom row
-    float* dst = batch_.floats(fragCoord_->memoryOffset) + base;
+    uint32_t* dst = batch_.words(fragCoord_->memoryOffset) + base;
     std::memcpy(dst + 0 * kLanes, b.x.data() + base, lanes * sizeof(float));
     std::memcpy(dst + 1 * kLanes, b.y.data() + base, lanes * sizeof(float));
     std::memcpy(dst + 2 * kLanes, b.z.data() + base, lanes * sizeof(float));
@@ -203,11 +205,11 @@ void FragmentStage::loadLanes(const QuadBatch& b, uint32_t base, uint32_t chunks
     for (uint32_t l = 0; l < lanes; ++l) dst[l] = t.frontFacing ? 1u : 0u;
   }
   if (pointCoord_) {
-    float* dst = batch_.floats(pointCoord_->memoryOffset) + base;
+    uint32_t* dst = batch_.words(pointCoord_->memoryOffset) + base;
     for (uint32_t l = 0; l < lanes; ++l) {
       std::array<float, 2> pc = pointCoord(t, b.x[base + l], b.y[base + l]);
-      dst[l] = pc[0];
-      dst[kLanes + l] = pc[1];
+      dst[l] = std::bit_cast<uint32_t>(pc[0]);
+      dst[kLanes + l] = std::bit_cast<uint32_t>(pc[1]);
     }
   }
 }
@@ -237,7 +239,7 @@ glm::vec4 FragmentStage::convertColor(const ColorSlot& slot, uint32_t lane) cons
 }
 
 float FragmentStage::depth(uint32_t lane) const {
-  return batch_.floats(fragDepth_->memoryOffset)[lane];
+  return std::bit_cast<float>(batch_.words(fragDepth_->memoryOffset)[lane]);
 }
 
 }  // namespace pipette::pipeline

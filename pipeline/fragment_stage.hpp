@@ -4,6 +4,7 @@
 // hands back colours, depth and discards per lane.
 #pragma once
 #include <array>
+#include <bit>
 #include <memory>
 #include <vector>
 
@@ -67,19 +68,20 @@ class alignas(interp::kCacheLine) FragmentStage {
   glm::vec4 color(uint32_t location, uint32_t lane) const {
     const ColorSlot& slot = colorSlots_[location];
     if (slot.words != 4 || slot.variable->scalar != interp::ScalarKind::Float) return convertColor(slot, lane);
-    const float* f = batch_.floats(slot.variable->memoryOffset + slot.firstWord * uint32_t(interp::kLanes)) + lane;
-    return glm::vec4(f[0], f[interp::kLanes], f[2 * interp::kLanes], f[3 * interp::kLanes]);
+    const uint32_t* w = batch_.words(slot.variable->memoryOffset + slot.firstWord * uint32_t(interp::kLanes)) + lane;
+    return glm::vec4(std::bit_cast<float>(w[0]), std::bit_cast<float>(w[interp::kLanes]),
+                     std::bit_cast<float>(w[2 * interp::kLanes]), std::bit_cast<float>(w[3 * interp::kLanes]));
   }
-  // The output at `location` as [component][lane] floats when it is a float vec4, else null.
-  const float* colorFloats(uint32_t location) const {
+  // The output at `location` as [component][lane] float bits when it is a float vec4, else null.
+  const uint32_t* colorWords(uint32_t location) const {
     const ColorSlot& slot = colorSlots_[location];
     if (slot.words != 4 || slot.variable->scalar != interp::ScalarKind::Float) return nullptr;
-    return batch_.floats(slot.variable->memoryOffset + slot.firstWord * uint32_t(interp::kLanes));
+    return batch_.words(slot.variable->memoryOffset + slot.firstWord * uint32_t(interp::kLanes));
   }
   bool writesDepth() const { return fragDepth_ != nullptr; }
   float depth(uint32_t lane) const;
   // gl_FragDepth of the four lanes of quad slot `slot` (writesDepth() only).
-  f32x4 depthQuad(uint32_t slot) const { return loadF32x4(batch_.floats(fragDepth_->memoryOffset) + slot * kQuadLanes); }
+  f32x4 depthQuad(uint32_t slot) const { return loadF32x4(batch_.words(fragDepth_->memoryOffset) + slot * kQuadLanes); }
   uint32_t colorLocations() const { return static_cast<uint32_t>(colorSlots_.size()); }
 
  private:

@@ -165,7 +165,4 @@ class Framebuffer {
   std::optional<DepthBuffer> depth_;
 };
 
-// GL's float -> unorm8 conversion: clamp to [0,1], then round to nearest (f*255 + 0.5,
-// truncated). NaN becomes 0.
-
 }  // namespace pipette::pipeline

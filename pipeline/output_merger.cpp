@@ -85,7 +85,7 @@ bool takesPlainStores(const DrawState& state, const Framebuffer& framebuffer, ui
   return !ts.blend.enable && ts.writeMask == kColorWriteAll && framebuffer.colorTarget(target).isUnorm();
 }
 
-void packRgba8(const float* output, uint32_t* packed) {
+void packRgba8(const uint32_t* output, uint32_t* packed) {
   static_assert(std::endian::native == std::endian::little, "RGBA8 words are stored as bytes R, G, B, A");
   for (size_t lane = 0; lane < interp::kLanes; lane += laneCount<f32xWide>) {
     u32xWide pixels{};

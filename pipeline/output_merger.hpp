@@ -30,9 +30,10 @@ glm::vec4 blendColors(const BlendState& state, const glm::vec4& src, const glm::
 // at a time (packRgba8, then OutputMerger::storeQuadRgba8).
 bool takesPlainStores(const DrawState& state, const Framebuffer& framebuffer, uint32_t target);
 
-// RGBA8 pixels of every lane of a float vec4 output stored [component][lane] (a batch's
-// kLanes lanes), as little-endian words whose bytes are R, G, B, A (toUnorm8 per channel).
-void packRgba8(const float* output, uint32_t* packed);
+// RGBA8 pixels of every lane of a float vec4 output stored [component][lane] as float bits (a
+// batch's kLanes lanes), as little-endian words whose bytes are R, G, B, A (toUnorm8 per
+// channel).
+void packRgba8(const uint32_t* output, uint32_t* packed);
 
 class OutputMerger {
  public:

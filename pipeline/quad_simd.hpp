@@ -15,12 +15,14 @@ using u32x4 = uint32_t __attribute__((vector_size(16)));
 
 inline f32x4 splat(float v) { return f32x4{v, v, v, v}; }
 
-inline f32x4 loadF32x4(const float* p) {
+// Loads and stores go through memcpy: `p` may be float storage or a batch's register words
+// (float bits in uint32_t), and memcpy reads either without breaking the aliasing rules.
+inline f32x4 loadF32x4(const void* p) {
   f32x4 v;
   std::memcpy(&v, p, sizeof v);
   return v;
 }
-inline void storeF32x4(float* p, f32x4 v) { std::memcpy(p, &v, sizeof v); }
+inline void storeF32x4(void* p, f32x4 v) { std::memcpy(p, &v, sizeof v); }
 
 using u64x2 = uint64_t __attribute__((vector_size(16)));
 
@@ -77,7 +79,7 @@ template <class V>
   return v - V{};
 }
 template <class V>
-[[gnu::always_inline]] inline V loadAs(const float* p) {
+[[gnu::always_inline]] inline V loadAs(const void* p) {
   V v;
   std::memcpy(&v, p, sizeof v);
   return v;

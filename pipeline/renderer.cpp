@@ -119,7 +119,7 @@ struct alignas(64) TileWorker {
   // Fixed for the draw: the colour targets written, and for each one that takes plain stores
   // (takesPlainStores) the shader output to convert straight from.
   uint32_t targets = 0;
-  std::array<const float*, kMaxColorTargets> plainOutputs{};
+  std::array<const uint32_t*, kMaxColorTargets> plainOutputs{};
   // Per batch: the quads being shaded, and each plain target's pixels packed from them.
   QuadBatch batch;
   alignas(64) std::array<std::array<uint32_t, interp::kLanes>, kMaxColorTargets> packed{};
@@ -499,7 +499,7 @@ void prepareTileWorkers(const DrawContext& d, unsigned workers) {
     w.plainOutputs.fill(nullptr);
     for (uint32_t t = 0; t < w.targets; ++t)
       if (stage.hasColorOutput(t) && takesPlainStores(call.state, d.framebuffer, t))
-        w.plainOutputs[t] = stage.colorFloats(t);
+        w.plainOutputs[t] = stage.colorWords(t);
   }
 }
 

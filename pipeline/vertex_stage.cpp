@@ -1,9 +1,9 @@
-// Vertex stage: attribute fetch into batch inputs, one interpreter run per 16 vertices,
+// Vertex stage: attribute fetch into batch inputs, one interpreter run per kLanes vertices,
 // outputs gathered from the structure-of-arrays register file into per-vertex records.
 #include "pipeline/vertex_stage.hpp"
 
 #include <algorithm>
-#include <cstring>
+#include <bit>
 
 namespace pipette::pipeline {
 namespace {
@@ -11,12 +11,6 @@ namespace {
 // SPIR-V BuiltIn numbers the vertex stage reads or writes.
 constexpr int32_t kBuiltInPosition = 0, kBuiltInPointSize = 1, kBuiltInClipDistance = 3;
 constexpr int32_t kBuiltInVertexId = 5, kBuiltInInstanceId = 6, kBuiltInVertexIndex = 42, kBuiltInInstanceIndex = 43;
-
-uint32_t floatBits(float f) {
-  uint32_t u;
-  std::memcpy(&u, &f, 4);
-  return u;
-}
 
 }  // namespace
 
@@ -62,7 +56,7 @@ void VertexStage::fillInputs(const std::vector<VertexAttribute>& attributes, uin
       for (const VertexAttribute& cand : attributes)
         if (cand.location == s.location) a = &cand;
       for (uint32_t c = 0; c < s.words; ++c) {
-        uint32_t fallback = (c == 3 && in.scalar == interp::ScalarKind::Float) ? floatBits(1.0f) : (c == 3 ? 1u : 0u);
+        uint32_t fallback = (c == 3 && in.scalar == interp::ScalarKind::Float) ? std::bit_cast<uint32_t>(1.0f) : (c == 3 ? 1u : 0u);
         uint32_t* comp = dst + (s.firstWord + c) * kLanes;
         for (uint32_t l = 0; l < kLanes; ++l) {
           // Lanes past `count` repeat the last vertex: they run but are never read. Instanced
@@ -80,9 +74,10 @@ void VertexStage::readOutputs(uint32_t first, uint32_t count, size_t recordBase,
   using interp::kLanes;
   const uint32_t stride = layout_.clip.stride();
   auto copy = [&](const interp::InterfaceVariable* v, uint32_t firstWord, uint32_t words, uint32_t offset) {
-    const float* src = batch_.floats(v->memoryOffset + firstWord * kLanes);
+    const uint32_t* src = batch_.words(v->memoryOffset + firstWord * kLanes);
     for (uint32_t l = 0; l < count; ++l)
-      for (uint32_t c = 0; c < words; ++c) records[(recordBase + first + l) * stride + offset + c] = src[c * kLanes + l];
+      for (uint32_t c = 0; c < words; ++c)
+        records[(recordBase + first + l) * stride + offset + c] = std::bit_cast<float>(src[c * kLanes + l]);
   };
   if (position_) copy(position_, 0, 4, 0);
   if (clipDistance_) copy(clipDistance_, 0, layout_.clip.clipDistanceCount, 4);

@@ -1,6 +1,7 @@
 // The vertex stage: feeds vertex attributes (by location), gl_VertexIndex and
-// gl_InstanceIndex into the interpreter 16 vertices a batch, instance after instance, and collects gl_Position, gl_ClipDistance, gl_PointSize and
-// the location outputs into one float record per vertex, in the clipper's layout.
+// gl_InstanceIndex into the interpreter kLanes vertices a batch, instance after instance, and
+// collects gl_Position, gl_ClipDistance, gl_PointSize and the location outputs into one float
+// record per vertex, in the clipper's layout.
 #pragma once
 #include <cstdint>
 #include <memory>

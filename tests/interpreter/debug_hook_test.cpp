@@ -57,7 +57,7 @@ TEST(DebugHook, SeesEveryInstructionWithItsLanesAndValues) {
   RecordingHook hook;
   batch.setDebugHook(&hook);
   const interp::InterfaceVariable* in0 = m->findInput("in0");
-  for (uint32_t l = 0; l < interp::kLanes; ++l) batch.floats(in0->memoryOffset)[l] = float(l);
+  for (uint32_t l = 0; l < interp::kLanes; ++l) setFloatAt(batch, in0->memoryOffset, l, float(l));
   ASSERT_TRUE(batch.run(interp::kAllLanes).ok);
   EXPECT_EQ(hook.before, hook.steps.size());
   // The multiply ran only for lanes 0..4, and computed 2x there.
@@ -73,8 +73,8 @@ TEST(DebugHook, SeesEveryInstructionWithItsLanesAndValues) {
   }
   EXPECT_TRUE(sawMultiply);
   // The outputs with a hook equal those without.
-  const float* out = batch.floats(m->findOutput("out0")->memoryOffset);
-  for (uint32_t l = 0; l < interp::kLanes; ++l) EXPECT_EQ(out[l], plain.out[l][0]) << l;
+  const uint32_t out = m->findOutput("out0")->memoryOffset;
+  for (uint32_t l = 0; l < interp::kLanes; ++l) EXPECT_EQ(floatAt(batch, out, l), plain.out[l][0]) << l;
 }
 
 }  // namespace

@@ -194,10 +194,10 @@ TEST(Memory, OutputStoredFirstIsNotResetButOneReadFirstIs) {
   interp::Batch batch(accumulated);
   const interp::InterfaceVariable* in0 = accumulated->findInput("in0");
   for (uint32_t c = 0; c < 4; ++c)
-    for (uint32_t l = 0; l < interp::kLanes; ++l) batch.floats(in0->memoryOffset)[c * interp::kLanes + l] = 1.0f;
+    for (uint32_t l = 0; l < interp::kLanes; ++l) setFloatAt(batch, in0->memoryOffset, c * interp::kLanes + l, 1.0f);
   for (int run = 0; run < 2; ++run) {
     ASSERT_TRUE(batch.run(interp::kAllLanes).ok);
-    EXPECT_EQ(batch.floats(accumulated->findOutput("out0")->memoryOffset)[0], 1.0f) << run;
+    EXPECT_EQ(floatAt(batch, accumulated->findOutput("out0")->memoryOffset, 0), 1.0f) << run;
   }
 }
 
@@ -244,14 +244,14 @@ TEST(Memory, UniformBlockUnpackedFromOffsets) {
   interp::Batch batch(mod);
   batch.bindBuffer(0, 3, std::as_bytes(std::span<const float>(bytes)));
   const interp::InterfaceVariable* in0 = mod->findInput("in0");
-  for (uint32_t l = 0; l < interp::kLanes; ++l) batch.floats(in0->memoryOffset)[l] = float(l % 2);
+  for (uint32_t l = 0; l < interp::kLanes; ++l) setFloatAt(batch, in0->memoryOffset, l, float(l % 2));
   ASSERT_TRUE(batch.run(interp::kAllLanes).ok);
-  const float* out = batch.floats(mod->findOutput("out0")->memoryOffset);
+  const uint32_t out = mod->findOutput("out0")->memoryOffset;
   for (uint32_t l = 0; l < interp::kLanes; ++l) {
-    EXPECT_FLOAT_EQ(out[0 * interp::kLanes + l], 1.5f);
-    EXPECT_FLOAT_EQ(out[1 * interp::kLanes + l], 2.5f);
-    EXPECT_FLOAT_EQ(out[2 * interp::kLanes + l], 3.5f);
-    EXPECT_FLOAT_EQ(out[3 * interp::kLanes + l], l % 2 ? 20.0f : 10.0f);
+    EXPECT_FLOAT_EQ(floatAt(batch, out, 0 * interp::kLanes + l), 1.5f);
+    EXPECT_FLOAT_EQ(floatAt(batch, out, 1 * interp::kLanes + l), 2.5f);
+    EXPECT_FLOAT_EQ(floatAt(batch, out, 2 * interp::kLanes + l), 3.5f);
+    EXPECT_FLOAT_EQ(floatAt(batch, out, 3 * interp::kLanes + l), l % 2 ? 20.0f : 10.0f);
   }
 }
 

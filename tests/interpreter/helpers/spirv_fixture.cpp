@@ -116,15 +116,15 @@ LaneRun runLanes(const std::shared_ptr<const interp::Module>& module, const std:
   const interp::InterfaceVariable* out0 = module->findOutput("out0");
   for (uint32_t l = 0; l < kLanes; ++l)
     for (uint32_t c = 0; c < 4; ++c) {
-      if (in0 && !a.empty()) batch.floats(in0->memoryOffset)[c * kLanes + l] = a[std::min<size_t>(l, a.size() - 1)][c];
-      if (in1 && !b.empty()) batch.floats(in1->memoryOffset)[c * kLanes + l] = b[std::min<size_t>(l, b.size() - 1)][c];
+      if (in0 && !a.empty()) setFloatAt(batch, in0->memoryOffset, c * kLanes + l, a[std::min<size_t>(l, a.size() - 1)][c]);
+      if (in1 && !b.empty()) setFloatAt(batch, in1->memoryOffset, c * kLanes + l, b[std::min<size_t>(l, b.size() - 1)][c]);
     }
   LaneRun run;
   run.result = batch.run(lanes);
   run.discarded = batch.discardedLanes();
   for (uint32_t l = 0; l < kLanes; ++l) {
     Vec4 v{};
-    for (uint32_t c = 0; c < 4; ++c) v[c] = out0 ? batch.floats(out0->memoryOffset)[c * kLanes + l] : 0.0f;
+    for (uint32_t c = 0; c < 4; ++c) v[c] = out0 ? floatAt(batch, out0->memoryOffset, c * kLanes + l) : 0.0f;
     run.out.push_back(v);
   }
   return run;

@@ -3,6 +3,8 @@
 // location 0 (the standard preamble below), lane by lane.
 #pragma once
 #include <array>
+#include <bit>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -37,5 +39,14 @@ struct LaneRun {
 // last given value).
 LaneRun runLanes(const std::shared_ptr<const interp::Module>& module, const std::vector<Vec4>& a,
                  const std::vector<Vec4>& b, interp::LaneMask lanes = interp::kAllLanes);
+
+// Word `index` of the batch variable at `offset` (component c of lane l is c * kLanes + l) as a
+// float, and back: the register file holds words, read and written as such (batch.hpp).
+inline float floatAt(const interp::Batch& batch, uint32_t offset, uint32_t index) {
+  return std::bit_cast<float>(batch.words(offset)[index]);
+}
+inline void setFloatAt(interp::Batch& batch, uint32_t offset, uint32_t index, float value) {
+  batch.words(offset)[index] = std::bit_cast<uint32_t>(value);
+}
 
 }  // namespace pipette::test
