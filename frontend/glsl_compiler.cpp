@@ -8,6 +8,8 @@
 #include <cctype>
 #include <exception>
 
+#include <spirv/unified1/spirv.hpp>
+
 #include "frontend/ast_facts.hpp"
 #include "frontend/glsl_tokens.hpp"
 #include "frontend/glslang_session.hpp"
@@ -53,11 +55,11 @@ bool checkSource(const SourceText& source, const std::string& path, std::vector<
 
 // OpExecutionMode %main OriginUpperLeft -> OriginLowerLeft: gl_FragCoord as in OpenGL.
 void useLowerLeftOrigin(std::vector<uint32_t>& words) {
-  constexpr uint32_t kOpExecutionMode = 16, kOriginUpperLeft = 7, kOriginLowerLeft = 8;
   for (size_t i = 5; i < words.size();) {
     uint32_t op = words[i] & 0xffff, count = words[i] >> 16;
     if (count == 0) return;
-    if (op == kOpExecutionMode && count >= 3 && words[i + 2] == kOriginUpperLeft) words[i + 2] = kOriginLowerLeft;
+    if (op == spv::OpExecutionMode && count >= 3 && words[i + 2] == spv::ExecutionModeOriginUpperLeft)
+      words[i + 2] = spv::ExecutionModeOriginLowerLeft;
     i += count;
   }
 }

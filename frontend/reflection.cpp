@@ -14,31 +14,38 @@ namespace pipette::frontend {
 
 namespace {
 
-using namespace spv_op;
-namespace dec = spv_decoration;
-
-const char* kBuiltInNames[][2] = {
-    {"0", "Position"}, {"1", "PointSize"}, {"3", "ClipDistance"}, {"4", "CullDistance"}, {"5", "VertexId"},
-    {"6", "InstanceId"}, {"7", "PrimitiveId"}, {"9", "Layer"}, {"10", "ViewportIndex"}, {"15", "FragCoord"},
-    {"16", "PointCoord"}, {"17", "FrontFacing"}, {"18", "SampleId"}, {"19", "SamplePosition"},
-    {"20", "SampleMask"}, {"22", "FragDepth"}, {"23", "HelperInvocation"}, {"42", "VertexIndex"},
-    {"43", "InstanceIndex"}, {"4424", "BaseVertex"}, {"4425", "BaseInstance"}, {"4426", "DrawIndex"}};
+const struct {
+  spv::BuiltIn value;
+  const char* name;
+} kBuiltInNames[] = {
+    {spv::BuiltInPosition, "Position"},           {spv::BuiltInPointSize, "PointSize"},
+    {spv::BuiltInClipDistance, "ClipDistance"},   {spv::BuiltInCullDistance, "CullDistance"},
+    {spv::BuiltInVertexId, "VertexId"},           {spv::BuiltInInstanceId, "InstanceId"},
+    {spv::BuiltInPrimitiveId, "PrimitiveId"},     {spv::BuiltInLayer, "Layer"},
+    {spv::BuiltInViewportIndex, "ViewportIndex"}, {spv::BuiltInFragCoord, "FragCoord"},
+    {spv::BuiltInPointCoord, "PointCoord"},       {spv::BuiltInFrontFacing, "FrontFacing"},
+    {spv::BuiltInSampleId, "SampleId"},           {spv::BuiltInSamplePosition, "SamplePosition"},
+    {spv::BuiltInSampleMask, "SampleMask"},       {spv::BuiltInFragDepth, "FragDepth"},
+    {spv::BuiltInHelperInvocation, "HelperInvocation"},
+    {spv::BuiltInVertexIndex, "VertexIndex"},     {spv::BuiltInInstanceIndex, "InstanceIndex"},
+    {spv::BuiltInBaseVertex, "BaseVertex"},       {spv::BuiltInBaseInstance, "BaseInstance"},
+    {spv::BuiltInDrawIndex, "DrawIndex"}};
 
 std::string builtInName(uint32_t value) {
-  for (auto& entry : kBuiltInNames)
-    if (std::to_string(value) == entry[0]) return entry[1];
+  for (const auto& entry : kBuiltInNames)
+    if (value == uint32_t(entry.value)) return entry.name;
   return "BuiltIn" + std::to_string(value);
 }
 
 void fillInterpolation(const DecorationMap* d, StageVariable& v) {
   if (!d) return;
-  if (d->count(dec::kFlat)) v.interpolation = Interpolation::Flat;
-  if (d->count(dec::kNoPerspective)) v.interpolation = Interpolation::NoPerspective;
-  v.centroid = d->count(dec::kCentroid) > 0;
-  v.sample = d->count(dec::kSample) > 0;
-  if (auto it = d->find(dec::kBuiltIn); it != d->end() && !it->second.empty()) v.builtIn = builtInName(it->second[0]);
-  if (auto it = d->find(dec::kLocation); it != d->end() && !it->second.empty()) v.location = static_cast<int>(it->second[0]);
-  if (auto it = d->find(dec::kComponent); it != d->end() && !it->second.empty()) v.component = static_cast<int>(it->second[0]);
+  if (d->count(spv::DecorationFlat)) v.interpolation = Interpolation::Flat;
+  if (d->count(spv::DecorationNoPerspective)) v.interpolation = Interpolation::NoPerspective;
+  v.centroid = d->count(spv::DecorationCentroid) > 0;
+  v.sample = d->count(spv::DecorationSample) > 0;
+  if (auto it = d->find(spv::DecorationBuiltIn); it != d->end() && !it->second.empty()) v.builtIn = builtInName(it->second[0]);
+  if (auto it = d->find(spv::DecorationLocation); it != d->end() && !it->second.empty()) v.location = static_cast<int>(it->second[0]);
+  if (auto it = d->find(spv::DecorationComponent); it != d->end() && !it->second.empty()) v.component = static_cast<int>(it->second[0]);
 }
 
 StageVariable describeVariable(const SpirvInfo& info, uint32_t typeId, std::string name, const DecorationMap* decorations) {
@@ -71,9 +78,9 @@ const DecorationMap* decorationsOf(const SpirvInfo& info, uint32_t id) {
 int locationsOf(const SpirvInfo& info, uint32_t typeId) {
   const SpirvType* t = info.type(typeId);
   if (!t) return 1;
-  if (t->op == kTypeArray) return static_cast<int>(std::max<uint32_t>(t->count, 1)) * locationsOf(info, t->element);
-  if (t->op == kTypeMatrix) return static_cast<int>(t->count);
-  if (t->op == kTypeStruct) {
+  if (t->op == spv::OpTypeArray) return static_cast<int>(std::max<uint32_t>(t->count, 1)) * locationsOf(info, t->element);
+  if (t->op == spv::OpTypeMatrix) return static_cast<int>(t->count);
+  if (t->op == spv::OpTypeStruct) {
     int n = 0;
     for (uint32_t m : t->members) n += locationsOf(info, m);
     return n;
@@ -91,7 +98,7 @@ void addUserBlock(const SpirvInfo& info, const SpirvVariable& var, uint32_t bloc
   const SpirvType* t = info.type(blockType);
   const DecorationMap* varDecorations = decorationsOf(info, var.id);
   int next = -1;
-  if (const auto* l = info.decoration(var.id, dec::kLocation); l && !l->empty()) next = static_cast<int>((*l)[0]);
+  if (const auto* l = info.decoration(var.id, spv::DecorationLocation); l && !l->empty()) next = static_cast<int>((*l)[0]);
   const bool used = info.usedVariables.count(var.id) > 0;
   auto members = info.usedMembers.find(var.id);
   const std::string blockName = info.name(blockType);
@@ -125,13 +132,13 @@ void addInterfaceVariable(const SpirvInfo& info, const SpirvVariable& var, std::
   bool used = info.usedVariables.count(var.id) > 0;
   auto userBlock = [&](uint32_t id) {
     const SpirvType* b = info.type(id);
-    return b && b->op == kTypeStruct && !b->members.empty() && info.decoration(id, dec::kBlock) &&
-           !info.memberDecoration(id, 0, dec::kBuiltIn);
+    return b && b->op == spv::OpTypeStruct && !b->members.empty() && info.decoration(id, spv::DecorationBlock) &&
+           !info.memberDecoration(id, 0, spv::DecorationBuiltIn);
   };
   if (userBlock(typeId)) return addUserBlock(info, var, typeId, 0, out);
-  if (t && t->op == kTypeArray && t->count > 0 && userBlock(t->element))
+  if (t && t->op == spv::OpTypeArray && t->count > 0 && userBlock(t->element))
     return addUserBlock(info, var, t->element, t->count, out);
-  if (t && t->op == kTypeStruct && info.decoration(typeId, dec::kBlock)) {
+  if (t && t->op == spv::OpTypeStruct && info.decoration(typeId, spv::DecorationBlock)) {
     auto members = info.usedMembers.find(var.id);
     for (uint32_t m = 0; m < t->members.size(); ++m) {
       auto md = info.memberDecorations.find({typeId, m});
@@ -159,7 +166,6 @@ std::string builtInGlslName(std::string_view b) {
   return "gl_" + std::string(b);
 }
 
-
 Reflection reflectSpirv(std::span<const uint32_t> words) {
   Reflection r;
   SpirvInfo info(words);
@@ -172,8 +178,8 @@ Reflection reflectSpirv(std::span<const uint32_t> words) {
   r.depthReplacing = info.executionModes.count(12) > 0;
   for (const SpirvVariable& var : info.variables) {
     if (std::find(info.interface.begin(), info.interface.end(), var.id) == info.interface.end()) continue;
-    if (var.storageClass == spv_storage::kInput) addInterfaceVariable(info, var, r.inputs);
-    if (var.storageClass == spv_storage::kOutput) addInterfaceVariable(info, var, r.outputs);
+    if (var.storageClass == spv::StorageClassInput) addInterfaceVariable(info, var, r.inputs);
+    if (var.storageClass == spv::StorageClassOutput) addInterfaceVariable(info, var, r.outputs);
   }
   for (const auto* list : {&r.inputs, &r.outputs})
     for (const StageVariable& v : *list)

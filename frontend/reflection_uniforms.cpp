@@ -14,9 +14,6 @@ namespace pipette::frontend {
 
 namespace {
 
-using namespace spv_op;
-namespace dec = spv_decoration;
-
 uint32_t literalOr(const std::vector<uint32_t>* operands, uint32_t fallback) {
   return operands && !operands->empty() ? (*operands)[0] : fallback;
 }
@@ -27,10 +24,8 @@ struct MemberLayout {
   bool relaxedPrecision = false;
 };
 
-constexpr uint32_t kRelaxedPrecision = 0;  // SPIR-V Decoration RelaxedPrecision
-
 bool isHandle(const SpirvType* t) {
-  return t && (t->op == kTypeImage || t->op == kTypeSampler || t->op == kTypeSampledImage);
+  return t && (t->op == spv::OpTypeImage || t->op == spv::OpTypeSampler || t->op == spv::OpTypeSampledImage);
 }
 
 // As the student wrote it: legacy names restored, and members the frontend renamed for being
@@ -55,7 +50,7 @@ struct MemberSamplers {
 uint32_t firstFreeBinding(const SpirvInfo& info) {
   uint32_t next = 0;
   for (const auto& [id, decorations] : info.decorations)
-    if (auto it = decorations.find(dec::kBinding); it != decorations.end() && !it->second.empty())
+    if (auto it = decorations.find(spv::DecorationBinding); it != decorations.end() && !it->second.empty())
       next = std::max(next, it->second[0] + 1);
   return next;
 }
@@ -70,22 +65,22 @@ class BlockFlattener {
     const SpirvType* t = info_.type(typeId);
     if (!t || depth > 32) return;
     if (isHandle(t)) return addSampler(typeId, name, 0, used);
-    if (t->op == kTypeArray || t->op == kTypeRuntimeArray) {
-      uint32_t stride = literalOr(info_.decoration(typeId, dec::kArrayStride), 0);
+    if (t->op == spv::OpTypeArray || t->op == spv::OpTypeRuntimeArray) {
+      uint32_t stride = literalOr(info_.decoration(typeId, spv::DecorationArrayStride), 0);
       const SpirvType* element = info_.type(t->element);
       if (isHandle(element)) return addSampler(t->element, name, t->count, used);
-      bool expand = element && (element->op == kTypeStruct || element->op == kTypeArray);
+      bool expand = element && (element->op == spv::OpTypeStruct || element->op == spv::OpTypeArray);
       if (!expand) return addLeaf(t->element, name, offset, layout, used, t->count, stride);
       for (uint32_t k = 0; k < t->count && k < 4096; ++k)
         flatten(t->element, name + "[" + std::to_string(k) + "]", offset + k * stride, layout, used, depth + 1);
       return;
     }
-    if (t->op == kTypeStruct) {
+    if (t->op == spv::OpTypeStruct) {
       for (uint32_t m = 0; m < t->members.size(); ++m) {
-        uint32_t memberOffset = literalOr(info_.memberDecoration(typeId, m, dec::kOffset), 0);
-        MemberLayout ml{literalOr(info_.memberDecoration(typeId, m, dec::kMatrixStride), 0),
-                        info_.memberDecoration(typeId, m, dec::kRowMajor) != nullptr,
-                        info_.memberDecoration(typeId, m, kRelaxedPrecision) != nullptr};
+        uint32_t memberOffset = literalOr(info_.memberDecoration(typeId, m, spv::DecorationOffset), 0);
+        MemberLayout ml{literalOr(info_.memberDecoration(typeId, m, spv::DecorationMatrixStride), 0),
+                        info_.memberDecoration(typeId, m, spv::DecorationRowMajor) != nullptr,
+                        info_.memberDecoration(typeId, m, spv::DecorationRelaxedPrecision) != nullptr};
         std::string memberName = info_.memberName(typeId, m);
         flatten(t->members[m], name.empty() ? memberName : name + "." + memberName, offset + memberOffset, ml, used,
                 depth + 1);
@@ -111,7 +106,7 @@ class BlockFlattener {
     u.arraySize = static_cast<int>(arraySize);
     u.offset = offset;
     u.arrayStride = arrayStride;
-    bool matrix = t && t->op == kTypeMatrix;
+    bool matrix = t && t->op == spv::OpTypeMatrix;
     u.matrixStride = matrix ? layout.matrixStride : 0;
     u.rowMajor = matrix && layout.rowMajor;
     u.relaxedPrecision = layout.relaxedPrecision;
@@ -129,7 +124,7 @@ class BlockFlattener {
   void addSampler(uint32_t typeId, const std::string& name, uint32_t arraySize, bool used) {
     uint32_t binding = samplers_.nextBinding++;
     const SpirvType* sampled = info_.type(typeId);
-    const SpirvType* image = sampled && sampled->op == kTypeSampledImage ? info_.type(sampled->element) : nullptr;
+    const SpirvType* image = sampled && sampled->op == spv::OpTypeSampledImage ? info_.type(sampled->element) : nullptr;
     if (!image) return;
     SamplerBinding s;
     s.name = name;
@@ -158,12 +153,12 @@ bool isBlockVariable(const SpirvInfo& info, const SpirvVariable& var, uint32_t& 
   const SpirvType* pointer = info.type(var.pointerType);
   if (!pointer) return false;
   structType = pointer->element;
-  bool block = info.decoration(structType, dec::kBlock) != nullptr;
-  bool bufferBlock = info.decoration(structType, dec::kBufferBlock) != nullptr;
-  storage = var.storageClass == spv_storage::kStorageBuffer || bufferBlock;
-  return (var.storageClass == spv_storage::kUniform && (block || bufferBlock)) ||
-         (var.storageClass == spv_storage::kStorageBuffer && block) ||
-         (var.storageClass == spv_storage::kUniformConstant && block);  // holding samplers in structs
+  bool block = info.decoration(structType, spv::DecorationBlock) != nullptr;
+  bool bufferBlock = info.decoration(structType, spv::DecorationBufferBlock) != nullptr;
+  storage = var.storageClass == spv::StorageClassStorageBuffer || bufferBlock;
+  return (var.storageClass == spv::StorageClassUniform && (block || bufferBlock)) ||
+         (var.storageClass == spv::StorageClassStorageBuffer && block) ||
+         (var.storageClass == spv::StorageClassUniformConstant && block);  // holding samplers in structs
 }
 
 }  // namespace
@@ -177,8 +172,8 @@ void addUniformBlocks(const SpirvInfo& info, Reflection& r) {
     block.name = info.name(structType);
     block.instanceName = info.name(var.id);
     block.defaultBlock = block.name == "gl_DefaultUniformBlock";
-    block.set = static_cast<int>(literalOr(info.decoration(var.id, dec::kDescriptorSet), 0));
-    block.binding = static_cast<int>(literalOr(info.decoration(var.id, dec::kBinding), 0));
+    block.set = static_cast<int>(literalOr(info.decoration(var.id, spv::DecorationDescriptorSet), 0));
+    block.binding = static_cast<int>(literalOr(info.decoration(var.id, spv::DecorationBinding), 0));
     block.used = info.usedVariables.count(var.id) > 0;
     block.variableId = var.id;
     const SpirvType* t = info.type(structType);
@@ -189,10 +184,10 @@ void addUniformBlocks(const SpirvInfo& info, Reflection& r) {
     BlockFlattener flattener(info, block, r.uniforms, samplers);
     for (uint32_t m = 0; m < t->members.size(); ++m) {
       bool used = block.used && (usedMembers == info.usedMembers.end() || usedMembers->second.count(m) > 0);
-      uint32_t offset = literalOr(info.memberDecoration(structType, m, dec::kOffset), 0);
-      MemberLayout layout{literalOr(info.memberDecoration(structType, m, dec::kMatrixStride), 0),
-                          info.memberDecoration(structType, m, dec::kRowMajor) != nullptr,
-                          info.memberDecoration(structType, m, kRelaxedPrecision) != nullptr};
+      uint32_t offset = literalOr(info.memberDecoration(structType, m, spv::DecorationOffset), 0);
+      MemberLayout layout{literalOr(info.memberDecoration(structType, m, spv::DecorationMatrixStride), 0),
+                          info.memberDecoration(structType, m, spv::DecorationRowMajor) != nullptr,
+                          info.memberDecoration(structType, m, spv::DecorationRelaxedPrecision) != nullptr};
       flattener.flatten(t->members[m], prefix + info.memberName(structType, m), offset, layout, used, 0);
     }
     for (size_t i = first; i < r.uniforms.size(); ++i)
@@ -204,17 +199,17 @@ void addUniformBlocks(const SpirvInfo& info, Reflection& r) {
 void addSamplers(const SpirvInfo& info, Reflection& r) {
   for (const SpirvVariable& var : info.variables) {
     const SpirvType* pointer = info.type(var.pointerType);
-    if (!pointer || var.storageClass != spv_storage::kUniformConstant) continue;
+    if (!pointer || var.storageClass != spv::StorageClassUniformConstant) continue;
     std::vector<uint32_t> sizes;
     const SpirvType* sampled = info.type(stripArrays(info, pointer->element, sizes));
-    const SpirvType* image = sampled && sampled->op == kTypeSampledImage ? info.type(sampled->element) : nullptr;
+    const SpirvType* image = sampled && sampled->op == spv::OpTypeSampledImage ? info.type(sampled->element) : nullptr;
     if (!image) continue;
     SamplerBinding s;
     s.name = info.name(var.id);
     s.displayName = legacyDisplayName(s.name);
     s.typeName = samplerTypeName(info, *image) + arraySuffix(sizes);
-    s.set = static_cast<int>(literalOr(info.decoration(var.id, dec::kDescriptorSet), 0));
-    s.binding = static_cast<int>(literalOr(info.decoration(var.id, dec::kBinding), 0));
+    s.set = static_cast<int>(literalOr(info.decoration(var.id, spv::DecorationDescriptorSet), 0));
+    s.binding = static_cast<int>(literalOr(info.decoration(var.id, spv::DecorationBinding), 0));
     s.dimension = static_cast<SamplerDim>(std::min<uint32_t>(image->dim, 6));
     s.shadow = image->depth == 1;
     s.arrayed = image->arrayed != 0;

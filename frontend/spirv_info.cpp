@@ -36,21 +36,20 @@ SpirvInfo::SpirvInfo(std::span<const uint32_t> words) {
 }
 
 void SpirvInfo::readInstruction(uint32_t op, std::span<const uint32_t> o) {
-  using namespace spv_op;
   size_t n = o.size();
-  if (op >= kTypeVoid && op <= kTypePointer) return readType(op, o);
+  if (op >= spv::OpTypeVoid && op <= spv::OpTypePointer) return readType(op, o);
   switch (op) {
-    case kString: if (n >= 1) strings_[o[0]] = readLiteralString(o.subspan(1)); break;
-    case kSource: if (n >= 3) sourceFileId_ = o[2]; break;
-    case kName: if (n >= 1) names[o[0]] = readLiteralString(o.subspan(1)); break;
-    case kMemberName: if (n >= 2) memberNames[{o[0], o[1]}] = readLiteralString(o.subspan(2)); break;
-    case kDecorate: if (n >= 2) decorations[o[0]][o[1]].assign(o.begin() + 2, o.end()); break;
-    case kMemberDecorate: if (n >= 3) memberDecorations[{o[0], o[1]}][o[2]].assign(o.begin() + 3, o.end()); break;
-    case kConstant: case kSpecConstant: if (n >= 3) constants[o[1]] = o[2]; break;
-    case kVariable:
-      if (n >= 3 && o[2] != 7 /* Function storage: locals */) variables.push_back({o[1], o[0], o[2]});
+    case spv::OpString: if (n >= 1) strings_[o[0]] = readLiteralString(o.subspan(1)); break;
+    case spv::OpSource: if (n >= 3) sourceFileId_ = o[2]; break;
+    case spv::OpName: if (n >= 1) names[o[0]] = readLiteralString(o.subspan(1)); break;
+    case spv::OpMemberName: if (n >= 2) memberNames[{o[0], o[1]}] = readLiteralString(o.subspan(2)); break;
+    case spv::OpDecorate: if (n >= 2) decorations[o[0]][o[1]].assign(o.begin() + 2, o.end()); break;
+    case spv::OpMemberDecorate: if (n >= 3) memberDecorations[{o[0], o[1]}][o[2]].assign(o.begin() + 3, o.end()); break;
+    case spv::OpConstant: case spv::OpSpecConstant: if (n >= 3) constants[o[1]] = o[2]; break;
+    case spv::OpVariable:
+      if (n >= 3 && o[2] != spv::StorageClassFunction) variables.push_back({o[1], o[0], o[2]});  // not locals
       break;
-    case kEntryPoint: {
+    case spv::OpEntryPoint: {
       if (n < 3 || !entryPointName.empty()) break;
       executionModel = o[0];
       size_t used = 0;
@@ -58,26 +57,25 @@ void SpirvInfo::readInstruction(uint32_t op, std::span<const uint32_t> o) {
       for (size_t k = 2 + used; k < n; ++k) interface.push_back(o[k]);
       break;
     }
-    case kExecutionMode: if (n >= 2) executionModes.insert(o[1]); break;
+    case spv::OpExecutionMode: if (n >= 2) executionModes.insert(o[1]); break;
     default: noteUse(op, o); break;
   }
 }
 
 void SpirvInfo::readType(uint32_t op, std::span<const uint32_t> o) {
-  using namespace spv_op;
   if (o.empty()) return;
   SpirvType& t = types[o[0]];
   t.op = op;
   size_t n = o.size();
   switch (op) {
-    case kTypeInt: if (n >= 3) t.width = o[1], t.isSigned = o[2] != 0; break;
-    case kTypeFloat: if (n >= 2) t.width = o[1]; break;
-    case kTypeVector: case kTypeMatrix: if (n >= 3) t.element = o[1], t.count = o[2]; break;
-    case kTypeArray: if (n >= 3) t.element = o[1], t.count = constants.count(o[2]) ? constants[o[2]] : 0; break;
-    case kTypeRuntimeArray: case kTypeSampledImage: if (n >= 2) t.element = o[1]; break;
-    case kTypeStruct: t.members.assign(o.begin() + 1, o.end()); break;
-    case kTypePointer: if (n >= 3) t.storageClass = o[1], t.element = o[2]; break;
-    case kTypeImage:
+    case spv::OpTypeInt: if (n >= 3) t.width = o[1], t.isSigned = o[2] != 0; break;
+    case spv::OpTypeFloat: if (n >= 2) t.width = o[1]; break;
+    case spv::OpTypeVector: case spv::OpTypeMatrix: if (n >= 3) t.element = o[1], t.count = o[2]; break;
+    case spv::OpTypeArray: if (n >= 3) t.element = o[1], t.count = constants.count(o[2]) ? constants[o[2]] : 0; break;
+    case spv::OpTypeRuntimeArray: case spv::OpTypeSampledImage: if (n >= 2) t.element = o[1]; break;
+    case spv::OpTypeStruct: t.members.assign(o.begin() + 1, o.end()); break;
+    case spv::OpTypePointer: if (n >= 3) t.storageClass = o[1], t.element = o[2]; break;
+    case spv::OpTypeImage:
       if (n >= 7) t.element = o[1], t.dim = o[2], t.depth = o[3], t.arrayed = o[4], t.multisampled = o[5];
       break;
     default: break;
@@ -85,17 +83,16 @@ void SpirvInfo::readType(uint32_t op, std::span<const uint32_t> o) {
 }
 
 void SpirvInfo::noteUse(uint32_t op, std::span<const uint32_t> o) {
-  using namespace spv_op;
   size_t n = o.size();
   switch (op) {
-    case kLoad: if (n >= 3) usedVariables.insert(o[2]); break;
-    case kStore: if (n >= 1) usedVariables.insert(o[0]); break;
-    case kCopyMemory: if (n >= 2) usedVariables.insert(o[0]), usedVariables.insert(o[1]); break;
-    case kFunctionCall: for (size_t k = 3; k < n; ++k) usedVariables.insert(o[k]); break;
-    case kAccessChain: case kInBoundsAccessChain: case kPtrAccessChain: {
+    case spv::OpLoad: if (n >= 3) usedVariables.insert(o[2]); break;
+    case spv::OpStore: if (n >= 1) usedVariables.insert(o[0]); break;
+    case spv::OpCopyMemory: if (n >= 2) usedVariables.insert(o[0]), usedVariables.insert(o[1]); break;
+    case spv::OpFunctionCall: for (size_t k = 3; k < n; ++k) usedVariables.insert(o[k]); break;
+    case spv::OpAccessChain: case spv::OpInBoundsAccessChain: case spv::OpPtrAccessChain: {
       if (n < 3) break;
       usedVariables.insert(o[2]);
-      size_t first = op == kPtrAccessChain ? 4 : 3;
+      size_t first = op == spv::OpPtrAccessChain ? 4 : 3;
       if (n > first && constants.count(o[first])) usedMembers[o[2]].insert(constants[o[first]]);
       break;
     }

@@ -1,6 +1,7 @@
 // The few SPIR-V tables reflection needs, parsed straight from the words: names, decorations,
 // types, constants, global variables, the entry point and which variables the code touches.
-// Small on purpose; the interpreter has its own full decoder.
+// Small on purpose; the interpreter has its own full decoder. Opcode, decoration and storage
+// class numbers are SPIRV-Headers' (spv::OpTypeFloat, spv::DecorationLocation, ...).
 #pragma once
 #include <cstdint>
 #include <map>
@@ -9,31 +10,12 @@
 #include <string>
 #include <vector>
 
+#include <spirv/unified1/spirv.hpp>
+
 namespace pipette::frontend {
 
-namespace spv_op {
-inline constexpr uint32_t kSource = 3, kString = 7, kName = 5, kMemberName = 6, kEntryPoint = 15,
-                          kExecutionMode = 16, kTypeVoid = 19, kTypeBool = 20, kTypeInt = 21, kTypeFloat = 22,
-                          kTypeVector = 23, kTypeMatrix = 24, kTypeImage = 25, kTypeSampler = 26,
-                          kTypeSampledImage = 27, kTypeArray = 28, kTypeRuntimeArray = 29, kTypeStruct = 30,
-                          kTypePointer = 32, kConstant = 43, kSpecConstant = 50, kFunction = 54,
-                          kFunctionCall = 57, kVariable = 59, kLoad = 61, kStore = 62, kCopyMemory = 63,
-                          kAccessChain = 65, kInBoundsAccessChain = 66, kPtrAccessChain = 67, kDecorate = 71,
-                          kMemberDecorate = 72;
-}  // namespace spv_op
-
-namespace spv_decoration {
-inline constexpr uint32_t kBlock = 2, kBufferBlock = 3, kRowMajor = 4, kArrayStride = 6, kMatrixStride = 7,
-                          kBuiltIn = 11, kNoPerspective = 13, kFlat = 14, kCentroid = 16, kSample = 17,
-                          kLocation = 30, kComponent = 31, kBinding = 33, kDescriptorSet = 34, kOffset = 35;
-}  // namespace spv_decoration
-
-namespace spv_storage {
-inline constexpr uint32_t kUniformConstant = 0, kInput = 1, kUniform = 2, kOutput = 3, kStorageBuffer = 12;
-}  // namespace spv_storage
-
 struct SpirvType {
-  uint32_t op = 0;
+  uint32_t op = 0;           // spv::OpType...
   uint32_t width = 0;        // int/float bits
   bool isSigned = false;
   uint32_t element = 0;      // vector component, matrix column, array element, pointee, image of sampled image

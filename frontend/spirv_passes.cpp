@@ -3,6 +3,7 @@
 #include "frontend/spirv_passes.hpp"
 
 #include <spirv-tools/libspirv.hpp>
+#include <spirv/unified1/spirv.hpp>
 #include <spirv-tools/optimizer.hpp>
 
 #include <algorithm>
@@ -14,7 +15,6 @@ namespace pipette::frontend {
 
 namespace {
 
-constexpr uint32_t kOpFunction = 54, kOpFunctionEnd = 56, kOpFunctionCall = 57, kOpEntryPoint = 15;
 
 struct FunctionShape {
   uint64_t ownInstructions = 0;
@@ -43,11 +43,11 @@ uint64_t estimateInlinedSize(const std::vector<uint32_t>& words) {
   for (size_t i = 5; i < words.size();) {
     uint32_t op = words[i] & 0xffff, count = words[i] >> 16;
     if (count == 0 || i + count > words.size()) break;
-    if (op == kOpEntryPoint && count > 2) entryPoints.push_back(words[i + 2]);
-    if (op == kOpFunction) current = words[i + 2];
+    if (op == spv::OpEntryPoint && count > 2) entryPoints.push_back(words[i + 2]);
+    if (op == spv::OpFunction) current = words[i + 2];
     if (current != 0) ++shapes[current].ownInstructions;
-    if (op == kOpFunctionCall && current != 0) shapes[current].callees.push_back(words[i + 3]);
-    if (op == kOpFunctionEnd) current = 0;
+    if (op == spv::OpFunctionCall && current != 0) shapes[current].callees.push_back(words[i + 3]);
+    if (op == spv::OpFunctionEnd) current = 0;
     i += count;
   }
   std::map<uint32_t, uint64_t> memo;

@@ -5,6 +5,7 @@
 #include "frontend/spirv_sampler_structs.hpp"
 
 #include <spirv-tools/libspirv.h>
+#include <spirv/unified1/spirv.hpp>
 
 #include <map>
 #include <set>
@@ -15,9 +16,6 @@ namespace pipette::frontend {
 
 namespace {
 
-constexpr uint32_t kOpName = 5, kOpMemberName = 6, kOpTypeArray = 28, kOpTypeStruct = 30, kOpTypePointer = 32,
-                   kOpTypeFunction = 33, kOpFunction = 54, kOpFunctionCall = 57, kOpDecorate = 71,
-                   kOpMemberDecorate = 72;
 constexpr size_t kHeaderWords = 5;
 
 struct ParsedInstruction {
@@ -52,7 +50,7 @@ class TwinMerger {
   bool moveAnnotation(const ParsedInstruction& in);
   // (target, member or ~0u, decoration kind) of an OpDecorate / OpMemberDecorate.
   std::tuple<uint32_t, uint32_t, uint32_t> decorationKey(const ParsedInstruction& in, uint32_t target) const {
-    bool member = in.opcode == kOpMemberDecorate;
+    bool member = in.opcode == spv::OpMemberDecorate;
     return {target, member ? word(in, 2) : ~0u, word(in, member ? 3 : 2)};
   }
 
@@ -80,7 +78,7 @@ spv_result_t TwinMerger::onInstruction(void* self, const spv_parsed_instruction_
       in.idOperands.push_back(op.offset);
   }
   if (in.resultId) m.definitions_[in.resultId] = m.instructions_.size();
-  if (in.opcode == kOpName && in.wordCount > 2)
+  if (in.opcode == spv::OpName && in.wordCount > 2)
     m.names_[p->words[1]] = reinterpret_cast<const char*>(p->words + 2);  // NUL-terminated in the words
   m.instructions_.push_back(std::move(in));
   return SPV_SUCCESS;
@@ -108,13 +106,13 @@ bool TwinMerger::unify(uint32_t a, uint32_t b, int depth) {
   const ParsedInstruction* ta = definition(a);
   const ParsedInstruction* tb = definition(b);
   if (!ta || !tb || ta->opcode != tb->opcode || ta->wordCount != tb->wordCount || depth > 64) return false;
-  if (ta->opcode == kOpTypeStruct) {
+  if (ta->opcode == spv::OpTypeStruct) {
     if (names_[a] != names_[b]) return false;
-  } else if (ta->opcode != kOpTypeArray || word(*ta, 3) != word(*tb, 3)) {
+  } else if (ta->opcode != spv::OpTypeArray || word(*ta, 3) != word(*tb, 3)) {
     return false;
   }
   parent_[b] = a;
-  for (uint32_t i = 2; i < (ta->opcode == kOpTypeArray ? 3u : ta->wordCount); ++i)
+  for (uint32_t i = 2; i < (ta->opcode == spv::OpTypeArray ? 3u : ta->wordCount); ++i)
     if (!unify(word(*ta, i), word(*tb, i), depth + 1)) return false;
   return true;
 }
@@ -122,19 +120,19 @@ bool TwinMerger::unify(uint32_t a, uint32_t b, int depth) {
 bool TwinMerger::findTwins() {
   std::map<uint32_t, uint32_t> functionType;  // OpFunction id -> its OpTypeFunction
   for (const ParsedInstruction& in : instructions_)
-    if (in.opcode == kOpFunction && in.wordCount > 4) functionType[in.resultId] = word(in, 4);
+    if (in.opcode == spv::OpFunction && in.wordCount > 4) functionType[in.resultId] = word(in, 4);
   bool mismatch = false;
   for (const ParsedInstruction& call : instructions_) {
-    if (call.opcode != kOpFunctionCall) continue;
+    if (call.opcode != spv::OpFunctionCall) continue;
     const ParsedInstruction* signature = definition(functionType[word(call, 3)]);
-    if (!signature || signature->opcode != kOpTypeFunction || signature->wordCount - 3 != call.wordCount - 4) return false;
+    if (!signature || signature->opcode != spv::OpTypeFunction || signature->wordCount - 3 != call.wordCount - 4) return false;
     for (uint32_t i = 4; i < call.wordCount; ++i) {
       const ParsedInstruction* argument = definition(word(call, i));
       uint32_t argumentType = argument ? argument->typeId : 0, parameterType = word(*signature, i - 1);
       if (argumentType == parameterType) continue;
       const ParsedInstruction* pa = definition(argumentType);
       const ParsedInstruction* pp = definition(parameterType);
-      if (!pa || !pp || pa->opcode != kOpTypePointer || pp->opcode != kOpTypePointer || word(*pa, 2) != word(*pp, 2))
+      if (!pa || !pp || pa->opcode != spv::OpTypePointer || pp->opcode != spv::OpTypePointer || word(*pa, 2) != word(*pp, 2))
         return false;
       if (!unify(word(*pp, 3), word(*pa, 3), 0)) return false;
       mismatch = true;
@@ -165,9 +163,9 @@ void TwinMerger::chooseRepresentatives() {
 void TwinMerger::mergeIdenticalTypes() {
   std::map<std::vector<uint32_t>, uint32_t> seen;
   for (const ParsedInstruction& in : instructions_) {
-    if (in.opcode != kOpTypePointer && in.opcode != kOpTypeFunction) continue;
+    if (in.opcode != spv::OpTypePointer && in.opcode != spv::OpTypeFunction) continue;
     std::vector<uint32_t> key = {in.opcode};
-    for (uint32_t i = 2; i < in.wordCount; ++i) key.push_back(in.opcode == kOpTypePointer && i == 2 ? word(in, i) : replaced(word(in, i)));
+    for (uint32_t i = 2; i < in.wordCount; ++i) key.push_back(in.opcode == spv::OpTypePointer && i == 2 ? word(in, i) : replaced(word(in, i)));
     auto [it, inserted] = seen.emplace(key, in.resultId);
     if (!inserted) replacement_[in.resultId] = it->second;
   }
@@ -176,19 +174,19 @@ void TwinMerger::mergeIdenticalTypes() {
 // An annotation of a removed type: its names go (the type standing for it has its own), its
 // decorations move there unless that type has the same decoration already.
 bool TwinMerger::moveAnnotation(const ParsedInstruction& in) {
-  if (in.opcode != kOpDecorate && in.opcode != kOpMemberDecorate) return false;
+  if (in.opcode != spv::OpDecorate && in.opcode != spv::OpMemberDecorate) return false;
   return decorated_.insert(decorationKey(in, replaced(word(in, 1)))).second;
 }
 
 std::vector<uint32_t> TwinMerger::merged() {
   for (const ParsedInstruction& in : instructions_)
-    if ((in.opcode == kOpDecorate || in.opcode == kOpMemberDecorate) && !replacement_.count(word(in, 1)))
+    if ((in.opcode == spv::OpDecorate || in.opcode == spv::OpMemberDecorate) && !replacement_.count(word(in, 1)))
       decorated_.insert(decorationKey(in, word(in, 1)));
   std::vector<uint32_t> out(words_.begin(), words_.begin() + kHeaderWords);
   for (const ParsedInstruction& in : instructions_) {
     if (in.resultId && replacement_.count(in.resultId)) continue;  // a removed twin or duplicate
-    bool annotation = in.opcode == kOpName || in.opcode == kOpMemberName || in.opcode == kOpDecorate ||
-                      in.opcode == kOpMemberDecorate;
+    bool annotation = in.opcode == spv::OpName || in.opcode == spv::OpMemberName || in.opcode == spv::OpDecorate ||
+                      in.opcode == spv::OpMemberDecorate;
     if (annotation && replacement_.count(word(in, 1)) && !moveAnnotation(in)) continue;
     size_t start = out.size();
     out.insert(out.end(), words_.begin() + in.offset, words_.begin() + in.offset + in.wordCount);

@@ -3,17 +3,15 @@
 
 namespace pipette::frontend {
 
-using namespace spv_op;
-
 ScalarKind scalarKindOf(const SpirvInfo& info, uint32_t id) {
   const SpirvType* t = info.type(id);
   if (!t) return ScalarKind::Unknown;
   switch (t->op) {
-    case kTypeFloat: return t->width == 64 ? ScalarKind::Double : ScalarKind::Float;
-    case kTypeInt: return t->isSigned ? ScalarKind::Int : ScalarKind::Uint;
-    case kTypeBool: return ScalarKind::Bool;
-    case kTypeVector: case kTypeMatrix: return scalarKindOf(info, t->element);
-    case kTypeStruct: return ScalarKind::Struct;
+    case spv::OpTypeFloat: return t->width == 64 ? ScalarKind::Double : ScalarKind::Float;
+    case spv::OpTypeInt: return t->isSigned ? ScalarKind::Int : ScalarKind::Uint;
+    case spv::OpTypeBool: return ScalarKind::Bool;
+    case spv::OpTypeVector: case spv::OpTypeMatrix: return scalarKindOf(info, t->element);
+    case spv::OpTypeStruct: return ScalarKind::Struct;
     default: return ScalarKind::Opaque;
   }
 }
@@ -37,19 +35,19 @@ TypeLeaf leafOf(const SpirvInfo& info, uint32_t id) {
   static const char* kScalar[] = {"float", "int", "uint", "bool", "double"};
   static const char* kPrefix[] = {"", "i", "u", "b", "d"};
   int k = static_cast<int>(leaf.kind);
-  if (t->op == kTypeVector) {
+  if (t->op == spv::OpTypeVector) {
     leaf.components = static_cast<int>(t->count);
     leaf.typeName = k < 5 ? std::string(kPrefix[k]) + "vec" + std::to_string(t->count) : "vec?";
-  } else if (t->op == kTypeMatrix) {
+  } else if (t->op == spv::OpTypeMatrix) {
     const SpirvType* column = info.type(t->element);
     leaf.columns = static_cast<int>(t->count);
     leaf.components = column ? static_cast<int>(column->count) : 0;
     std::string dims = leaf.columns == leaf.components ? std::to_string(leaf.columns)
                                                        : std::to_string(leaf.columns) + "x" + std::to_string(leaf.components);
     leaf.typeName = std::string(leaf.kind == ScalarKind::Double ? "d" : "") + "mat" + dims;
-  } else if (t->op == kTypeStruct) {
+  } else if (t->op == spv::OpTypeStruct) {
     leaf.typeName = info.name(id).empty() ? "struct" : info.name(id);
-  } else if (t->op == kTypeSampledImage) {
+  } else if (t->op == spv::OpTypeSampledImage) {
     const SpirvType* image = info.type(t->element);
     leaf.typeName = image ? samplerTypeName(info, *image) : "sampler";
   } else {
@@ -60,7 +58,7 @@ TypeLeaf leafOf(const SpirvInfo& info, uint32_t id) {
 
 // Strips array levels; returns the element type id and fills the array sizes (outermost first).
 uint32_t stripArrays(const SpirvInfo& info, uint32_t id, std::vector<uint32_t>& sizes) {
-  for (const SpirvType* t = info.type(id); t && (t->op == kTypeArray || t->op == kTypeRuntimeArray);
+  for (const SpirvType* t = info.type(id); t && (t->op == spv::OpTypeArray || t->op == spv::OpTypeRuntimeArray);
        t = info.type(id)) {
     sizes.push_back(t->count);
     id = t->element;

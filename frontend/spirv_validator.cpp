@@ -2,6 +2,7 @@
 #include "frontend/spirv_validator.hpp"
 
 #include <spirv-tools/libspirv.hpp>
+#include <spirv/unified1/spirv.hpp>
 
 #include <algorithm>
 #include <set>
@@ -15,12 +16,11 @@ namespace {
 // quadratic: thousands of glslang's "param" temporaries took half a minute. Names do not affect
 // validity, so a copy without OpName/OpMemberName is validated.
 std::vector<uint32_t> withoutNames(std::span<const uint32_t> words) {
-  constexpr uint32_t kOpName = 5, kOpMemberName = 6;
   std::vector<uint32_t> out(words.begin(), words.begin() + std::min<size_t>(5, words.size()));
   for (size_t i = 5; i < words.size();) {
     uint32_t op = words[i] & 0xffff, count = words[i] >> 16;
     if (count == 0 || i + count > words.size()) return {words.begin(), words.end()};
-    if (op != kOpName && op != kOpMemberName) out.insert(out.end(), words.begin() + i, words.begin() + i + count);
+    if (op != spv::OpName && op != spv::OpMemberName) out.insert(out.end(), words.begin() + i, words.begin() + i + count);
     i += count;
   }
   return out;
@@ -46,16 +46,14 @@ std::optional<Diagnostic> validateIn(spv_target_env env, std::span<const uint32_
 }  // namespace
 
 bool structsHoldOpaqueTypes(std::span<const uint32_t> words) {
-  constexpr uint32_t kOpTypeImage = 25, kOpTypeSampler = 26, kOpTypeSampledImage = 27, kOpTypeArray = 28,
-                     kOpTypeRuntimeArray = 29, kOpTypeStruct = 30;
   std::set<uint32_t> opaque;  // opaque types and arrays of them (types come before their uses)
   for (size_t i = 5; i < words.size();) {
     uint32_t op = words[i] & 0xffff, count = words[i] >> 16;
     if (count == 0 || i + count > words.size()) return false;
-    if (op == kOpTypeImage || op == kOpTypeSampler || op == kOpTypeSampledImage) opaque.insert(words[i + 1]);
-    if ((op == kOpTypeArray || op == kOpTypeRuntimeArray) && count > 2 && opaque.count(words[i + 2]))
+    if (op == spv::OpTypeImage || op == spv::OpTypeSampler || op == spv::OpTypeSampledImage) opaque.insert(words[i + 1]);
+    if ((op == spv::OpTypeArray || op == spv::OpTypeRuntimeArray) && count > 2 && opaque.count(words[i + 2]))
       opaque.insert(words[i + 1]);
-    if (op == kOpTypeStruct)
+    if (op == spv::OpTypeStruct)
       for (uint32_t m = 2; m < count; ++m)
         if (opaque.count(words[i + m])) return true;  // nested structs: the innermost is found first
     i += count;

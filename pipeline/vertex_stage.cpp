@@ -5,14 +5,9 @@
 #include <algorithm>
 #include <bit>
 
+#include <spirv/unified1/spirv.hpp>
+
 namespace pipette::pipeline {
-namespace {
-
-// SPIR-V BuiltIn numbers the vertex stage reads or writes.
-constexpr int32_t kBuiltInPosition = 0, kBuiltInPointSize = 1, kBuiltInClipDistance = 3;
-constexpr int32_t kBuiltInVertexId = 5, kBuiltInInstanceId = 6, kBuiltInVertexIndex = 42, kBuiltInInstanceIndex = 43;
-
-}  // namespace
 
 const VaryingSlot* VertexOutputLayout::findLocation(int32_t location) const {
   for (const VaryingSlot& v : varyings)
@@ -22,9 +17,9 @@ const VaryingSlot* VertexOutputLayout::findLocation(int32_t location) const {
 
 VertexStage::VertexStage(std::shared_ptr<const interp::Module> module) : module_(module), batch_(module) {
   for (const interp::InterfaceVariable& v : module_->outputs) {
-    if (v.builtIn == kBuiltInPosition) position_ = &v;
-    else if (v.builtIn == kBuiltInClipDistance) clipDistance_ = &v;
-    else if (v.builtIn == kBuiltInPointSize) pointSize_ = &v;
+    if (v.builtIn == spv::BuiltInPosition) position_ = &v;
+    else if (v.builtIn == spv::BuiltInClipDistance) clipDistance_ = &v;
+    else if (v.builtIn == spv::BuiltInPointSize) pointSize_ = &v;
     else if (v.builtIn < 0) locationOutputs_.push_back(&v);
   }
   layout_.clip.clipDistanceCount = clipDistance_ ? std::min(clipDistance_->words, kMaxClipDistances) : 0;
@@ -46,8 +41,8 @@ void VertexStage::fillInputs(const std::vector<VertexAttribute>& attributes, uin
     if (in.builtIn >= 0) {
       // gl_VertexIndex / gl_VertexID count from 0 (GL: the index the draw fetched);
       // gl_InstanceIndex / gl_InstanceID is the instance (no base instance); others are 0.
-      bool isIndex = in.builtIn == kBuiltInVertexIndex || in.builtIn == kBuiltInVertexId;
-      bool isInstance = in.builtIn == kBuiltInInstanceIndex || in.builtIn == kBuiltInInstanceId;
+      bool isIndex = in.builtIn == spv::BuiltInVertexIndex || in.builtIn == spv::BuiltInVertexId;
+      bool isInstance = in.builtIn == spv::BuiltInInstanceIndex || in.builtIn == spv::BuiltInInstanceId;
       for (uint32_t l = 0; l < kLanes; ++l) dst[l] = isIndex ? first + std::min(l, count - 1) : isInstance ? instance : 0u;
       continue;
     }
