@@ -1,6 +1,7 @@
 // Generated meshes: UV sphere, cube, torus, plane. Each is a grid of vertices in (u, v)
 // joined by two triangles a cell, wound counter-clockwise seen from outside.
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -12,13 +13,21 @@ namespace {
 
 constexpr float kPi = 3.14159265358979323846f;
 
-// Cell (i, j) of a grid with `columns` + 1 vertices a row: triangles a c b and b c d where
-// a = (i, j), b = (i, j + 1), c = (i + 1, j), d = (i + 1, j + 1). `skipFirst`/`skipSecond`
-// drop the triangle that would be degenerate at a pole.
-void addCell(Mesh& m, uint32_t i, uint32_t j, uint32_t columns, bool skipFirst, bool skipSecond) {
-  uint32_t a = i * (columns + 1) + j, b = a + 1, c = a + columns + 1, d = c + 1;
-  if (!skipFirst) m.indices.insert(m.indices.end(), {a, c, b});
-  if (!skipSecond) m.indices.insert(m.indices.end(), {b, c, d});
+// The triangles of a grid of `rows` x `columns` cells whose vertices are stored row by row,
+// `columns` + 1 a row. Cell (i, j) has the corners a = (i, j), b = (i, j + 1), c = (i + 1, j),
+// d = (i + 1, j + 1) and becomes the triangles a b c and b d c, which are counter-clockwise
+// seen from outside when rows climb and columns run to the right; when rows run down instead
+// (`rowsRunDown`) they are a c b and b c d. With `poles`, the first and last rows meet at a
+// point, and the triangle of each of their cells that would be degenerate there is left out.
+void addGridTriangles(Mesh& m, uint32_t rows, uint32_t columns, bool rowsRunDown, bool poles) {
+  for (uint32_t i = 0; i < rows; ++i)
+    for (uint32_t j = 0; j < columns; ++j) {
+      const uint32_t a = i * (columns + 1) + j, b = a + 1, c = a + columns + 1, d = c + 1;
+      const std::array<uint32_t, 3> first = rowsRunDown ? std::array{a, c, b} : std::array{a, b, c};
+      const std::array<uint32_t, 3> second = rowsRunDown ? std::array{b, c, d} : std::array{b, d, c};
+      if (!(poles && i == 0)) m.indices.insert(m.indices.end(), first.begin(), first.end());
+      if (!(poles && i == rows - 1)) m.indices.insert(m.indices.end(), second.begin(), second.end());
+    }
 }
 
 }  // namespace
@@ -41,8 +50,7 @@ Mesh makeUvSphere(uint32_t stacks, uint32_t slices, float radius) {
       m.vertices.push_back(v);
     }
   }
-  for (uint32_t i = 0; i < stacks; ++i)
-    for (uint32_t j = 0; j < slices; ++j) addCell(m, i, j, slices, i == 0, i == stacks - 1);
+  addGridTriangles(m, stacks, slices, /*rowsRunDown=*/true, /*poles=*/true);  // row 0 is the north pole
   return m;
 }
 
@@ -96,12 +104,8 @@ Mesh makeTorus(float majorRadius, float minorRadius, uint32_t rings, uint32_t si
       m.vertices.push_back(v);
     }
   }
-  // Seen from outside, rows climb the tube (psi) and columns run right (phi), so a b c is CCW.
-  for (uint32_t i = 0; i < sides; ++i)
-    for (uint32_t j = 0; j < rings; ++j) {
-      uint32_t a = i * (rings + 1) + j, b = a + 1, c = a + rings + 1, d = c + 1;
-      m.indices.insert(m.indices.end(), {a, b, c, b, d, c});
-    }
+  // Seen from outside, rows climb the tube (psi) and columns run right (phi).
+  addGridTriangles(m, sides, rings, /*rowsRunDown=*/false, /*poles=*/false);
   return m;
 }
 
@@ -119,11 +123,7 @@ Mesh makePlane(float size, uint32_t divisions) {
       v.tangent = {1.0f, 0.0f, 0.0f, 1.0f};
       m.vertices.push_back(v);
     }
-  for (uint32_t i = 0; i < divisions; ++i)
-    for (uint32_t j = 0; j < divisions; ++j) {
-      uint32_t a = i * (divisions + 1) + j, b = a + 1, c = a + divisions + 1, d = c + 1;
-      m.indices.insert(m.indices.end(), {a, b, c, b, d, c});
-    }
+  addGridTriangles(m, divisions, divisions, /*rowsRunDown=*/false, /*poles=*/false);
   return m;
 }
 
