@@ -4,12 +4,16 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config git
+  build-essential cmake
   glslang-dev glslang-tools spirv-tools spirv-headers  # glslang-dev's CMake package imports glslangValidator, which glslang-tools ships
-  libglm-dev libgtest-dev libgmock-dev
-  libpng-dev libjpeg-dev
-  libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
-  piglit libegl-dev libgl-dev libgles-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri  # FindOpenGL makes OpenGL::EGL only with libopengl-dev
+  libglm-dev libgtest-dev
+  libpng-dev libjpeg-dev libtinyobjloader-dev  # pipeline/assets: PNG, JPEG, OBJ
+  libtomlplusplus-dev                          # pipeline/scene: scene files
+  libcli11-dev nlohmann-json3-dev              # the command lines; pipette-bench's JSON
+  piglit                                       # the piglit_suiteA conformance test's files
+  # pipette-bench's llvmpipe anchor: EGL and GL headers, Mesa's EGL and llvmpipe; FindOpenGL
+  # makes OpenGL::EGL only with libopengl-dev
+  libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri
   valgrind  # bench/callgrind_interpreter.sh counts instructions with callgrind
 )
 
