@@ -3,7 +3,10 @@
 // both as glslang emits it and after spirv-opt's performance passes.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -46,27 +49,17 @@ void bindUniforms(interp::StageRunner& runner, const frontend::UniformData& data
 class EndToEnd : public ::testing::TestWithParam<bool> {};
 INSTANTIATE_TEST_SUITE_P(Unoptimized_Optimized, EndToEnd, ::testing::Values(false, true));
 
-const char* kBlinnPhong = R"(#version 330 core
-in vec3 vNormal;
-in vec3 vPosition;
-out vec4 fragColor;
-uniform vec3 uLightDir;
-uniform vec3 uLightColor;
-uniform vec3 uAmbient;
-uniform float uShininess;
-void main() {
-  vec3 n = normalize(vNormal);
-  vec3 l = normalize(uLightDir);
-  vec3 v = normalize(-vPosition);
-  vec3 h = normalize(l + v);
-  float diffuse = max(dot(n, l), 0.0);
-  float specular = pow(max(dot(n, h), 0.0), uShininess);
-  fragColor = vec4(uAmbient + diffuse * uLightColor + specular * uLightColor, 1.0);
+// shaders/examples/<name>: the lecture's shaders themselves, not copies.
+std::string readExample(const std::string& name) {
+  std::ifstream in(std::string(PIPETTE_SOURCE_DIR) + "/shaders/examples/" + name, std::ios::binary);
+  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  EXPECT_FALSE(text.empty()) << "cannot read shaders/examples/" << name;
+  return text;
 }
-)";
 
+// The lecture's Blinn-Phong (shaders/examples/phong.frag) against the same formula on the host.
 TEST_P(EndToEnd, BlinnPhongMatchesHost) {
-  Program p = build(kBlinnPhong, ShaderStage::Fragment, GetParam());
+  Program p = build(readExample("phong.frag"), ShaderStage::Fragment, GetParam(), "phong.frag");
   ASSERT_TRUE(p.module);
   frontend::UniformData u(p.compiled.reflection);
   glm::vec3 lightDir(0.3f, 0.8f, 0.5f), lightColor(1.0f, 0.9f, 0.8f), ambient(0.05f, 0.05f, 0.1f);
@@ -80,41 +73,36 @@ TEST_P(EndToEnd, BlinnPhongMatchesHost) {
   bindUniforms(runner, u);
   const uint32_t n = 37;  // not a multiple of the batch width
   runner.resize(n);
-  std::vector<glm::vec3> normals, positions;
+  std::vector<glm::vec3> normals, positions, colors;
   for (uint32_t i = 0; i < n; ++i) {
     float t = float(i) / n;
-    normals.push_back({std::sin(6.0f * t), std::cos(5.0f * t), 0.5f + t});
+    normals.push_back({std::sin(6.0f * t), std::cos(5.0f * t), 0.5f + t});  // some face away
     positions.push_back({t - 0.5f, 0.3f * t, -2.0f - t});
+    colors.push_back({0.9f - 0.5f * t, 0.4f, 0.2f + 0.6f * t});
     ASSERT_TRUE(runner.setInput("vNormal", i, std::span<const float>(&normals[i].x, 3), &error)) << error;
-    ASSERT_TRUE(runner.setInput("vPosition", i, std::span<const float>(&positions[i].x, 3), &error)) << error;
+    ASSERT_TRUE(runner.setInput("vViewPosition", i, std::span<const float>(&positions[i].x, 3), &error)) << error;
+    ASSERT_TRUE(runner.setInput("vColor", i, std::span<const float>(&colors[i].x, 3), &error)) << error;
   }
   ASSERT_TRUE(runner.run().ok);
+  int facingAway = 0;
   for (uint32_t i = 0; i < n; ++i) {
     glm::vec3 nn = glm::normalize(normals[i]), l = glm::normalize(lightDir);
     glm::vec3 h = glm::normalize(l + glm::normalize(-positions[i]));
     float diffuse = std::max(glm::dot(nn, l), 0.0f);
-    float specular = std::pow(std::max(glm::dot(nn, h), 0.0f), shininess);
-    glm::vec3 expected = ambient + diffuse * lightColor + specular * lightColor;
+    float specular = diffuse > 0.0f ? std::pow(std::max(glm::dot(nn, h), 0.0f), shininess) : 0.0f;
+    facingAway += diffuse == 0.0f;
+    glm::vec3 expected = colors[i] * (ambient + lightColor * diffuse) + lightColor * specular;
     std::vector<float> out = runner.output("fragColor", i);
     ASSERT_EQ(out.size(), 4u);
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(out[c], expected[c], 1e-5f) << "invocation " << i;
     EXPECT_EQ(out[3], 1.0f);
   }
+  EXPECT_GT(facingAway, 0) << "the inputs should take both sides of phong.frag's diffuse > 0 branch";
 }
 
+// The lecture's Phong vertex stage (shaders/examples/phong.vert) against GLM.
 TEST_P(EndToEnd, VertexTransformMatchesGlm) {
-  Program p = build(R"(#version 330 core
-layout(location = 0) in vec3 aPosition;
-layout(location = 1) in vec3 aNormal;
-uniform mat4 uModelView;
-uniform mat4 uProjection;
-uniform mat3 uNormalMatrix;
-out vec3 vNormal;
-void main() {
-  vNormal = uNormalMatrix * aNormal;
-  gl_Position = uProjection * uModelView * vec4(aPosition, 1.0);
-}
-)", ShaderStage::Vertex, GetParam());
+  Program p = build(readExample("phong.vert"), ShaderStage::Vertex, GetParam(), "phong.vert");
   ASSERT_TRUE(p.module);
   glm::mat4 modelView = glm::translate(glm::rotate(glm::mat4(1.0f), 0.7f, glm::vec3(0.2f, 1.0f, 0.1f)), glm::vec3(0, 0, -4));
   glm::mat4 projection = glm::perspective(0.8f, 1.5f, 0.1f, 50.0f);
@@ -126,22 +114,35 @@ void main() {
   interp::StageRunner runner(p.module);
   bindUniforms(runner, u);
   runner.resize(20);
+  // Position, normal and colour of vertex i.
+  auto inputsOf = [](uint32_t i) {
+    return std::array<glm::vec3, 3>{glm::vec3(i * 0.1f, 1.0f - i * 0.05f, 0.3f), glm::vec3(0.0f, 1.0f, i * 0.2f),
+                                    glm::vec3(0.5f, i * 0.05f, 1.0f)};
+  };
   for (uint32_t i = 0; i < 20; ++i) {
-    glm::vec3 pos(i * 0.1f, 1.0f - i * 0.05f, 0.3f), nrm(0.0f, 1.0f, i * 0.2f);
+    const auto [pos, nrm, col] = inputsOf(i);
     ASSERT_TRUE(runner.setInput("aPosition", i, std::span<const float>(&pos.x, 3)));
     ASSERT_TRUE(runner.setInput("aNormal", i, std::span<const float>(&nrm.x, 3)));
+    ASSERT_TRUE(runner.setInput("aColor", i, std::span<const float>(&col.x, 3)));
   }
   ASSERT_TRUE(runner.run().ok);
   for (uint32_t i = 0; i < 20; ++i) {
-    glm::vec3 pos(i * 0.1f, 1.0f - i * 0.05f, 0.3f), nrm(0.0f, 1.0f, i * 0.2f);
-    glm::vec4 clip = projection * modelView * glm::vec4(pos, 1.0f);
+    const auto [pos, nrm, col] = inputsOf(i);
+    glm::vec4 view = modelView * glm::vec4(pos, 1.0f), clip = projection * view;
     glm::vec3 n = normalMatrix * nrm;
     std::vector<float> position = runner.builtInOutput(spv::BuiltInPosition, i);
-    std::vector<float> normal = runner.output("vNormal", i);
+    std::vector<float> normal = runner.output("vNormal", i), viewPosition = runner.output("vViewPosition", i);
+    std::vector<float> color = runner.output("vColor", i);
     ASSERT_EQ(position.size(), 4u);
     ASSERT_EQ(normal.size(), 3u);
+    ASSERT_EQ(viewPosition.size(), 3u);
+    ASSERT_EQ(color.size(), 3u);
     for (int c = 0; c < 4; ++c) EXPECT_NEAR(position[c], clip[c], 1e-4f);
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(normal[c], n[c], 1e-5f);
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(normal[c], n[c], 1e-5f);
+      EXPECT_NEAR(viewPosition[c], view[c], 1e-5f);
+      EXPECT_EQ(color[c], col[c]);
+    }
   }
 }
 

@@ -1,6 +1,6 @@
 // The renderer end to end: GLSL compiled, drawn through every stage into a framebuffer, and
-// checked against values computed on the host (Blinn-Phong per pixel, depth order, full
-// coverage), and byte-identical across thread counts.
+// checked against values computed on the host (the examples' Blinn-Phong per pixel, depth
+// order, full coverage), and byte-identical across thread counts.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +9,6 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "frontend/uniform_data.hpp"
-#include "pipeline/assets/image_io.hpp"
 #include "pipeline/assets/mesh.hpp"
 #include "pipeline/rasterizer.hpp"
 #include "pipeline/renderer.hpp"
@@ -134,102 +133,106 @@ TEST(Renderer, DepthTestKeepsTheNearerSurfaceInEitherOrder) {
   }
 }
 
-// Phong: target 0 gets the shaded colour, target 1 (float) the interpolated normal and
-// position the shader used. The host evaluates Blinn-Phong on those and must agree within
-// 1/255 at every covered pixel.
-const char* kPhongVs = R"(#version 330 core
-layout(location = 0) in vec3 aPosition;
-layout(location = 1) in vec3 aNormal;
-uniform mat4 uModelView;
-uniform mat4 uProjection;
-out vec3 vNormal;
-out vec3 vPosition;
-void main() {
-  vec4 p = uModelView * vec4(aPosition, 1.0);
-  vPosition = p.xyz;
-  vNormal = mat3(uModelView) * aNormal;
-  gl_Position = uProjection * p;
-}
-)";
-const char* kPhongFs = R"(#version 330 core
+// The lecture's Phong shaders (shaders/examples/phong.vert and phong.frag) on a UV sphere. To
+// check phong.frag's pixels on the host, a second draw with the same vertex shader writes the
+// varyings it was given (kPhongInputsFs) to float targets: the same triangles rasterize the
+// same way, so every pixel's inputs are known, and the host evaluates Blinn-Phong on them.
+const char* kPhongInputsFs = R"(#version 330 core
+in vec3 vViewPosition;
 in vec3 vNormal;
-in vec3 vPosition;
-layout(location = 0) out vec4 fragColor;
-layout(location = 1) out vec4 normalOut;
-layout(location = 2) out vec4 positionOut;
-uniform vec3 uLightDir;
-uniform float uShininess;
+in vec3 vColor;
+layout(location = 0) out vec4 normalOut;
+layout(location = 1) out vec4 positionOut;
+layout(location = 2) out vec4 colorOut;
 void main() {
-  vec3 n = normalize(vNormal);
-  vec3 l = normalize(uLightDir);
-  vec3 v = normalize(-vPosition);
-  vec3 h = normalize(l + v);
-  float diffuse = max(dot(n, l), 0.0);
-  float specular = pow(max(dot(n, h), 0.0), uShininess);
-  fragColor = vec4(vec3(0.1) + 0.6 * diffuse + vec3(specular), 1.0);
   normalOut = vec4(vNormal, 0.0);
-  positionOut = vec4(vPosition, 0.0);
+  positionOut = vec4(vViewPosition, 0.0);
+  colorOut = vec4(vColor, 1.0);
 }
 )";
 
 struct PhongScene {
-  ShaderProgram program;
+  ShaderProgram program;  // phong.vert + phong.frag
+  ShaderProgram inputs;   // phong.vert + kPhongInputsFs
   Mesh mesh;
   DrawCall call;
-  glm::vec3 lightDir{0.4f, 0.7f, 0.6f};
+  glm::vec3 lightDir{0.4f, 0.7f, 0.6f}, lightColor{1.0f, 0.95f, 0.9f}, ambient{0.1f, 0.1f, 0.12f};
   float shininess = 40.0f;
 };
 
 void preparePhong(PhongScene& s, uint32_t size, uint32_t rings = 24, float distance = 3.0f) {
-  s.program = makeProgram(kPhongVs, kPhongFs);
+  const std::string vs = readExample("phong.vert");
+  s.program = makeProgram(vs, readExample("phong.frag"));
+  s.inputs = makeProgram(vs, kPhongInputsFs);
   s.mesh = makeUvSphere(rings, 2 * rings);
   DrawCall& call = s.call;
   call.program = &s.program;
-  AttributeStream pos = stream("aPosition", 0, 3), nrm = stream("aNormal", 1, 3);
+  AttributeStream pos = stream("aPosition", 0, 3), nrm = stream("aNormal", 1, 3), col = stream("aColor", 2, 3);
   for (const MeshVertex& v : s.mesh.vertices) {
     pos.floats.insert(pos.floats.end(), {v.position.x, v.position.y, v.position.z});
     nrm.floats.insert(nrm.floats.end(), {v.normal.x, v.normal.y, v.normal.z});
+    col.floats.insert(col.floats.end(), {v.color.r, v.color.g, v.color.b});
   }
-  call.attributes = {pos, nrm};
+  call.attributes = {pos, nrm, col};
   call.indices = s.mesh.indices;
   call.state.viewport = {0, 0, float(size), float(size)};
   call.state.depth.testEnable = true;
   glm::mat4 modelView = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -distance));
   glm::mat4 projection = glm::perspective(0.8f, 1.0f, 0.5f, 10.0f);
+  glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(modelView)));
   frontend::UniformData vu(s.program.vertexShader.reflection), fu(s.program.fragmentShader.reflection);
   EXPECT_TRUE(vu.set("uModelView", std::span<const float>(glm::value_ptr(modelView), 16)));
   EXPECT_TRUE(vu.set("uProjection", std::span<const float>(glm::value_ptr(projection), 16)));
+  EXPECT_TRUE(vu.set("uNormalMatrix", std::span<const float>(glm::value_ptr(normalMatrix), 9)));
   EXPECT_TRUE(fu.set("uLightDir", std::span<const float>(glm::value_ptr(s.lightDir), 3)));
+  EXPECT_TRUE(fu.set("uLightColor", std::span<const float>(glm::value_ptr(s.lightColor), 3)));
+  EXPECT_TRUE(fu.set("uAmbient", std::span<const float>(glm::value_ptr(s.ambient), 3)));
   EXPECT_TRUE(fu.set("uShininess", std::span<const float>(&s.shininess, 1)));
   call.vertexUniforms = {uniforms(vu)};
   call.fragmentUniforms = {uniforms(fu)};
 }
 
+// phong.frag's formula on the host.
+glm::vec3 blinnPhong(const PhongScene& s, glm::vec3 normal, glm::vec3 viewPosition, glm::vec3 color) {
+  glm::vec3 n = glm::normalize(normal), l = glm::normalize(s.lightDir);
+  glm::vec3 h = glm::normalize(l + glm::normalize(-viewPosition));
+  float diffuse = std::max(glm::dot(n, l), 0.0f);
+  float specular = diffuse > 0.0f ? std::pow(std::max(glm::dot(n, h), 0.0f), s.shininess) : 0.0f;
+  return color * (s.ambient + s.lightColor * diffuse) + s.lightColor * specular;
+}
+
 TEST(Renderer, PhongPixelsMatchBlinnPhongOnTheHost) {
   PhongScene s;
   preparePhong(s, 96);
-  ASSERT_TRUE(s.program.vertex);
-  Framebuffer fb({96, 96, {ColorFormat::Rgba8Unorm, ColorFormat::Rgba32Float, ColorFormat::Rgba32Float}, true});
-  fb.clearColor(glm::vec4(0.0f));
-  fb.clearDepth(1.0f);
+  ASSERT_TRUE(s.program.vertex && s.inputs.vertex);
+  Framebuffer shaded({96, 96, {ColorFormat::Rgba8Unorm}, true});
+  Framebuffer inputs({96, 96, {ColorFormat::Rgba32Float, ColorFormat::Rgba32Float, ColorFormat::Rgba32Float}, true});
+  for (Framebuffer* fb : {&shaded, &inputs}) {
+    fb->clearColor(glm::vec4(0.0f));
+    fb->clearDepth(1.0f);
+  }
   Renderer renderer;
-  DrawResult r = renderer.draw(s.call, fb);
+  DrawResult r = renderer.draw(s.call, shaded);
   ASSERT_TRUE(r.ok) << r.error;
-  uint32_t checked = 0;
+  DrawCall inputsCall = s.call;
+  inputsCall.program = &s.inputs;
+  inputsCall.fragmentUniforms.clear();
+  r = renderer.draw(inputsCall, inputs);
+  ASSERT_TRUE(r.ok) << r.error;
+  uint32_t checked = 0, lit = 0;
   for (uint32_t y = 0; y < 96; y += 3)
     for (uint32_t x = 0; x < 96; x += 3) {
-      glm::vec4 n4 = fb.colorTarget(1).loadPixel(x, y), p4 = fb.colorTarget(2).loadPixel(x, y);
-      if (glm::length(glm::vec3(n4)) == 0.0f) continue;  // background
-      glm::vec3 n = glm::normalize(glm::vec3(n4)), l = glm::normalize(s.lightDir);
-      glm::vec3 h = glm::normalize(l + glm::normalize(-glm::vec3(p4)));
-      float diffuse = std::max(glm::dot(n, l), 0.0f);
-      float specular = std::pow(std::max(glm::dot(n, h), 0.0f), s.shininess);
-      float expected = std::min(1.0f, 0.1f + 0.6f * diffuse + specular);
-      glm::vec4 c = fb.colorTarget(0).loadPixel(x, y);
-      EXPECT_NEAR(c.r, expected, 1.0f / 255.0f) << x << "," << y;
+      const glm::vec4 color = inputs.colorTarget(2).loadPixel(x, y);
+      if (color.a == 0.0f) continue;  // background
+      const glm::vec3 expected = blinnPhong(s, inputs.colorTarget(0).loadPixel(x, y),
+                                            inputs.colorTarget(1).loadPixel(x, y), color);
+      const glm::vec4 c = shaded.colorTarget(0).loadPixel(x, y);
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(c[k], std::min(1.0f, expected[k]), 1.0f / 255.0f) << x << "," << y;
       ++checked;
+      lit += expected.r > color.r * s.ambient.r + 0.05f;
     }
   EXPECT_GT(checked, 300u);  // the sphere covers a good part of the image
+  EXPECT_GT(lit, 100u);      // and much of it faces the light
 }
 
 TEST(Renderer, ImageIsByteIdenticalForAnyThreadCount) {
