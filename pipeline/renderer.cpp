@@ -51,15 +51,20 @@ struct TileClears;
 struct FragmentContext;
 
 // The phases and their steps, in the order they run and are defined below.
-bool shadeVertices(const DrawContext& d, DrawResult& result);                 // 1. vertex fetch, vertex stage
+// 1. Vertex fetch and the vertex stage.
+bool shadeVertices(const DrawContext& d, DrawResult& result);
 interp::RunResult runVertexStages(const DrawContext& d);
-void assembleAllPrimitives(const DrawContext& d, DrawResult& result);         // 2. primitive assembly
-uint64_t setUpAndBin(const DrawContext& d);                                   // 3. clip, viewport, set-up, bins
+bool writesClipDistance(const frontend::CompiledShader& vs);
+// 2. Primitive assembly.
+void assembleAllPrimitives(const DrawContext& d, DrawResult& result);
+// 3. Clipping, the perspective divide and viewport transform, culling, set-up, binning.
+uint64_t setUpAndBin(const DrawContext& d);
 void transformVertices(const SetupContext& c, Renderer::Scratch& s, unsigned parts);
 void setUpPart(const SetupContext& c, std::span<const AssembledPrimitive> primitives, SetupChunk& chunk);
 void setUpTriangle(const SetupContext& c, SetupChunk& chunk, std::array<uint32_t, 3> v, uint32_t provoking);
 uint64_t joinAndBin(const SetupContext& c, Renderer::Scratch& s, unsigned parts);
-void shadeFragments(const DrawContext& d, DrawResult& result);                // 4. per tile: raster ... blend
+// 4. Per tile: rasterization, early depth, the fragment stage, late depth, blending.
+void shadeFragments(const DrawContext& d, DrawResult& result);
 void prepareTileWorkers(const DrawContext& d, unsigned workers);
 void shadeTiles(const FragmentContext& c, Renderer::Scratch& s, unsigned workers);
 void shadeTile(const FragmentContext& c, TileWorker& w, uint32_t tile);
@@ -184,12 +189,6 @@ void bindResources(interp::Batch& batch, const std::vector<UniformBinding>& unif
 
 // 1. Vertex fetch and the vertex stage -----------------------------------------------------
 
-bool writesClipDistance(const frontend::CompiledShader& vs) {
-  for (const frontend::StageVariable& v : vs.reflection.outputs)
-    if (v.builtIn == "ClipDistance" && v.used) return true;
-  return false;
-}
-
 bool shadeVertices(const DrawContext& d, DrawResult& result) {
   Renderer::Scratch& s = d.s;
   if (d.threads > 1 && !s.pool) s.pool = std::make_unique<WorkerPool>(d.threads);  // for every phase
@@ -240,6 +239,13 @@ interp::RunResult runVertexStages(const DrawContext& d) {
   for (const interp::RunResult& r : s.vertexResults)
     if (!r.ok) return r;
   return {};
+}
+
+// Whether the vertex shader writes gl_ClipDistance itself (then gl_ClipVertex is not used).
+bool writesClipDistance(const frontend::CompiledShader& vs) {
+  for (const frontend::StageVariable& v : vs.reflection.outputs)
+    if (v.builtIn == "ClipDistance" && v.used) return true;
+  return false;
 }
 
 // 2. Primitive assembly ----------------------------------------------------------------------

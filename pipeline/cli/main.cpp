@@ -50,7 +50,8 @@ std::string commandList(const CLI::App& app) {
   return list;
 }
 
-// No command, or not one of ours: what the user typed, the closest command, the list.
+// No command, not one of ours, or an option before it: what the user typed, the closest name,
+// the list of commands.
 int reportMissingCommand(const CLI::App& app) {
   std::vector<std::string> typed = app.remaining();
   if (typed.empty()) {
@@ -123,8 +124,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    // Words before the command, or no command: the tool's own line is wrong.
     const CLI::App* command = chosenCommand(app);
-    return command ? reportUsageError(*command, describeParseError(*command, e)) : reportMissingCommand(app);
+    if (!command || !app.remaining().empty()) return reportMissingCommand(app);
+    return reportUsageError(*command, describeParseError(*command, e));
   }
   for (const Command& c : commands) {
     if (!c.subcommand->parsed()) continue;

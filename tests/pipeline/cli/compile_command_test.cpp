@@ -49,16 +49,10 @@ TEST(CompileCommand, DisasmAndReflect) {
 // A stage the file name does not tell and no --stage is a mistake on the command line (exit 2).
 TEST(CompileCommand, StageFromOptionOrExtension) {
   std::string glsl = writeTemp("shader.glsl", "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n");
-  CliRun missing = run(glsl);
-  EXPECT_EQ(missing.status, 2);
-  EXPECT_NE(missing.out.find("shader.glsl: cannot tell the shader stage from the file name; use --stage vert or --stage frag"),
-            std::string::npos) << missing.out;
+  expectUsageError("compile " + glsl, "shader.glsl: cannot tell the shader stage from the file name; use --stage vert or --stage frag");
   EXPECT_EQ(run(glsl + " --stage frag").status, 0);
   EXPECT_EQ(run(glsl + " --stage=frag --optimize").status, 0);
-  CliRun geometry = run(glsl + " --stage geometry");
-  EXPECT_EQ(geometry.status, 2);
-  EXPECT_NE(geometry.out.find("pipette compile: --stage takes 'vert' or 'frag', not 'geometry'"), std::string::npos)
-      << geometry.out;
+  expectUsageError("compile " + glsl + " --stage geometry", "pipette compile: --stage takes 'vert' or 'frag', not 'geometry'");
 }
 
 // An unreadable file is an error in the user's files (1); every mistake in the line is 2.
@@ -66,23 +60,15 @@ TEST(CompileCommand, UnreadableFileAndBadUsage) {
   CliRun r = run("no/such/file.frag");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("no/such/file.frag: error: cannot read the file"), std::string::npos) << r.out;
-  CliRun none = run("");
-  EXPECT_EQ(none.status, 2);
-  EXPECT_NE(none.out.find("give one shader, or a vertex and a fragment shader"), std::string::npos) << none.out;
-  EXPECT_EQ(run("a.vert b.frag c.frag").status, 2);
-  CliRun unknown = run("--frobnicate shaders/examples/phong.frag");
-  EXPECT_EQ(unknown.status, 2);
-  EXPECT_NE(unknown.out.find("pipette compile: unknown option '--frobnicate'"), std::string::npos) << unknown.out;
-  CliRun misspelt = run("--reflekt shaders/examples/phong.frag");
-  EXPECT_EQ(misspelt.status, 2);
-  EXPECT_NE(misspelt.out.find("unknown option '--reflekt'; did you mean '--reflect'?"), std::string::npos) << misspelt.out;
+  expectUsageError("compile", "give one shader, or a vertex and a fragment shader");
+  expectUsageError("compile a.vert b.frag c.frag", "(got 3 files)");
+  expectUsageError("compile --frobnicate shaders/examples/phong.frag", "pipette compile: unknown option '--frobnicate'");
+  expectUsageError("compile --reflekt shaders/examples/phong.frag", "unknown option '--reflekt'; did you mean '--reflect'?");
   CliRun help = run("--help");
   EXPECT_EQ(help.status, 0);
   for (const char* option : {"--stage", "--disasm", "--reflect", "--optimize"})
     EXPECT_NE(help.out.find(option), std::string::npos) << option << " not in the help:\n" << help.out;
-  CliRun twoFragments = run("shaders/examples/phong.frag shaders/examples/flat.frag");
-  EXPECT_EQ(twoFragments.status, 2);
-  EXPECT_NE(twoFragments.out.find("are both fragment shaders"), std::string::npos) << twoFragments.out;
+  expectUsageError("compile shaders/examples/phong.frag shaders/examples/flat.frag", "are both fragment shaders");
 }
 
 }  // namespace

@@ -25,13 +25,11 @@ TEST(CommandLine, NoCommandPrintsTheHelpAndExits2) {
 }
 
 TEST(CommandLine, MisspeltCommandGetsTheClosestOne) {
-  CliRun r = runPipette("rendr shaders/examples/phong.vert shaders/examples/phong.frag");
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.out.find("pipette: unknown command 'rendr'; did you mean 'render'?"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("compile render shader-test"), std::string::npos) << r.out;
-  CliRun far = runPipette("paint");
-  EXPECT_EQ(far.status, 2);
-  EXPECT_NE(far.out.find("unknown command 'paint'\n"), std::string::npos) << "no suggestion that far off:\n" << far.out;
+  expectUsageError("rendr shaders/examples/phong.vert shaders/examples/phong.frag",
+                   "pipette: unknown command 'rendr'; did you mean 'render'?");
+  expectUsageError("rendr", "(the commands: compile render shader-test;");
+  expectUsageError("paint", "unknown command 'paint'\n");  // no suggestion that far off
+  expectUsageError("--verbose render", "pipette: unknown option '--verbose'");
 }
 
 // `pipette help COMMAND` is `pipette COMMAND --help`: the command's forms and every option.
@@ -49,18 +47,10 @@ TEST(CommandLine, EachCommandHasGeneratedHelp) {
 }
 
 TEST(CommandLine, ShaderTestUsageErrors) {
-  CliRun none = runPipette("shader-test");
-  EXPECT_EQ(none.status, 2);
-  EXPECT_NE(none.out.find("pipette shader-test: give .shader_test files, or --list FILE"), std::string::npos) << none.out;
-  CliRun jobs = runPipette("shader-test --jobs many x.shader_test");
-  EXPECT_EQ(jobs.status, 2);
-  EXPECT_NE(jobs.out.find("--jobs takes a whole number from 1 to 256 (got 'many')"), std::string::npos) << jobs.out;
-  CliRun list = runPipette("shader-test --list no/such/list.txt");
-  EXPECT_EQ(list.status, 2);
-  EXPECT_NE(list.out.find("cannot read list 'no/such/list.txt'"), std::string::npos) << list.out;
-  CliRun misspelt = runPipette("shader-test --verbsoe x.shader_test");
-  EXPECT_EQ(misspelt.status, 2);
-  EXPECT_NE(misspelt.out.find("did you mean '--verbose'?"), std::string::npos) << misspelt.out;
+  expectUsageError("shader-test", "pipette shader-test: give .shader_test files, or --list FILE");
+  expectUsageError("shader-test --jobs many x.shader_test", "--jobs takes a whole number from 1 to 256 (got 'many')");
+  expectUsageError("shader-test --list no/such/list.txt", "cannot read list 'no/such/list.txt'");
+  expectUsageError("shader-test --verbsoe x.shader_test", "did you mean '--verbose'?");
 }
 
 }  // namespace

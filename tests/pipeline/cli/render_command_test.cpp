@@ -275,28 +275,15 @@ TEST(RenderCommand, SameImageForAnyThreadCount) {
 }
 
 TEST(RenderCommand, UsageErrors) {
-  EXPECT_EQ(runPipette("render --bogus").status, 2);
-  EXPECT_EQ(runPipette("render --size 12 shaders/examples/phong.vert shaders/examples/phong.frag").status, 2);
-  CliRun huge = runPipette("render --size 100000x100000 shaders/examples/phong.vert shaders/examples/phong.frag");
-  EXPECT_EQ(huge.status, 2);
-  EXPECT_NE(huge.out.find("1 to 16384 pixels"), std::string::npos) << huge.out;
-  CliRun swapped = runPipette("render shaders/examples/phong.frag shaders/examples/phong.vert");
-  EXPECT_EQ(swapped.status, 2);
-  EXPECT_NE(swapped.out.find("vertex shader first"), std::string::npos) << swapped.out;
-  CliRun teapot = runPipette("render shaders/examples/phong.vert shaders/examples/phong.frag --mesh teapot");
-  EXPECT_EQ(teapot.status, 2);
-  EXPECT_NE(teapot.out.find("--mesh takes sphere, cube, torus, plane or a FILE.obj (got 'teapot')"), std::string::npos)
-      << teapot.out;
-  CliRun vertexOnly = runPipette("render shaders/examples/phong.vert");
-  EXPECT_EQ(vertexOnly.status, 2);
-  EXPECT_NE(vertexOnly.out.find("is a vertex shader; give a fragment shader too"), std::string::npos) << vertexOnly.out;
-  CliRun misspelt = runPipette("render --outptu x.png");
-  EXPECT_EQ(misspelt.status, 2);
-  EXPECT_NE(misspelt.out.find("pipette render: unknown option '--outptu'; did you mean '--output'?"), std::string::npos)
-      << misspelt.out;
-  CliRun noValue = runPipette("render --size");
-  EXPECT_EQ(noValue.status, 2);
-  EXPECT_NE(noValue.out.find("pipette render: --size needs a value"), std::string::npos) << noValue.out;
+  const std::string pair = " shaders/examples/phong.vert shaders/examples/phong.frag";
+  expectUsageError("render --bogus", "pipette render: unknown option '--bogus'");
+  expectUsageError("render --size 12" + pair, "--size takes WIDTHxHEIGHT in pixels");
+  expectUsageError("render --size 100000x100000" + pair, "1 to 16384 pixels");
+  expectUsageError("render shaders/examples/phong.frag shaders/examples/phong.vert", "vertex shader first");
+  expectUsageError("render" + pair + " --mesh teapot", "--mesh takes sphere, cube, torus, plane or a FILE.obj (got 'teapot')");
+  expectUsageError("render shaders/examples/phong.vert", "is a vertex shader; give a fragment shader too");
+  expectUsageError("render --outptu x.png", "pipette render: unknown option '--outptu'; did you mean '--output'?");
+  expectUsageError("render --size", "pipette render: --size needs a value");
   CliRun list = runPipette("render --list-uniforms");
   EXPECT_EQ(list.status, 0);
   EXPECT_NE(list.out.find("u_modelViewProjectionMatrix"), std::string::npos);

@@ -42,6 +42,13 @@ inline CliRun runPipette(const std::string& args, bool stderrOnly = false) {
                     (stderrOnly ? " 2>&1 >/dev/null" : " 2>&1"));
 }
 
+// `pipette ARGS` is a mistake on the command line: exit status 2, and `message` in what it says.
+inline void expectUsageError(const std::string& args, const std::string& message) {
+  CliRun r = runPipette(args);
+  EXPECT_EQ(r.status, 2) << "pipette " << args << ":\n" << r.out;
+  EXPECT_NE(r.out.find(message), std::string::npos) << "pipette " << args << ":\n" << r.out;
+}
+
 inline std::string tempPath(const std::string& name) { return testing::TempDir() + "pipette_cli_" + name; }
 
 inline std::string writeTemp(const std::string& name, const std::string& text) {
