@@ -44,10 +44,10 @@ std::string suggestOption(const CLI::App& command, std::string typed) {
 
 std::string didYouMean(const std::string& name) { return name.empty() ? "" : "; did you mean '" + name + "'?"; }
 
-std::string commandList(const CLI::App& app) {
-  std::string list;
-  for (const CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; })) list += " " + c->get_name();
-  return list;
+std::vector<std::string> commandNames(const CLI::App& app) {
+  std::vector<std::string> names;
+  for (const CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; })) names.push_back(c->get_name());
+  return names;
 }
 
 // No command, not one of ours, or an option before it: what the user typed, the closest name,
@@ -58,15 +58,16 @@ int reportMissingCommand(const CLI::App& app) {
     std::fprintf(stderr, "%s", app.help().c_str());
     return 2;
   }
-  std::vector<std::string> names;
-  for (const CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; })) names.push_back(c->get_name());
+  const std::vector<std::string> names = commandNames(app);
   const std::string& first = typed[0];
   if (first.starts_with("-"))
     std::fprintf(stderr, "pipette: unknown option '%s'%s\n", first.c_str(), didYouMean(suggestOption(app, first)).c_str());
   else
     std::fprintf(stderr, "pipette: unknown command '%s'%s\n", first.c_str(),
                  didYouMean(pipette::frontend::closestName(first, names)).c_str());
-  std::fprintf(stderr, "(the commands:%s; `pipette --help` describes them)\n", commandList(app).c_str());
+  std::string list;
+  for (const std::string& name : names) list += " " + name;
+  std::fprintf(stderr, "(the commands:%s; `pipette --help` describes them)\n", list.c_str());
   return 2;
 }
 
