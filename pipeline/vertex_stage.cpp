@@ -1,37 +1,13 @@
-// Vertex stage: attribute fetch into batch inputs, one interpreter run per 16 vertices,
+// Vertex stage: attribute fetch into batch inputs, one interpreter run per kLanes vertices,
 // outputs gathered from the structure-of-arrays register file into per-vertex records.
 #include "pipeline/vertex_stage.hpp"
 
 #include <algorithm>
-#include <cstring>
+#include <bit>
+
+#include <spirv/unified1/spirv.hpp>
 
 namespace pipette::pipeline {
-namespace {
-
-// SPIR-V BuiltIn numbers the vertex stage reads or writes.
-constexpr int32_t kBuiltInPosition = 0, kBuiltInPointSize = 1, kBuiltInClipDistance = 3;
-constexpr int32_t kBuiltInVertexId = 5, kBuiltInInstanceId = 6, kBuiltInVertexIndex = 42, kBuiltInInstanceIndex = 43;
-
-uint32_t floatBits(float f) {
-  uint32_t u;
-  std::memcpy(&u, &f, 4);
-  return u;
-}
-
-}  // namespace
-
-VertexAttribute VertexAttribute::fromFloats(int32_t location, uint32_t components, const std::vector<float>& values) {
-  VertexAttribute a;
-  a.location = location;
-  a.components = components;
-  a.setFloats(values);
-  return a;
-}
-
-void VertexAttribute::setFloats(std::span<const float> values) {
-  words.resize(values.size());
-  std::transform(values.begin(), values.end(), words.begin(), floatBits);
-}
 
 const VaryingSlot* VertexOutputLayout::findLocation(int32_t location) const {
   for (const VaryingSlot& v : varyings)
@@ -41,9 +17,9 @@ const VaryingSlot* VertexOutputLayout::findLocation(int32_t location) const {
 
 VertexStage::VertexStage(std::shared_ptr<const interp::Module> module) : module_(module), batch_(module) {
   for (const interp::InterfaceVariable& v : module_->outputs) {
-    if (v.builtIn == kBuiltInPosition) position_ = &v;
-    else if (v.builtIn == kBuiltInClipDistance) clipDistance_ = &v;
-    else if (v.builtIn == kBuiltInPointSize) pointSize_ = &v;
+    if (v.builtIn == spv::BuiltInPosition) position_ = &v;
+    else if (v.builtIn == spv::BuiltInClipDistance) clipDistance_ = &v;
+    else if (v.builtIn == spv::BuiltInPointSize) pointSize_ = &v;
     else if (v.builtIn < 0) locationOutputs_.push_back(&v);
   }
   layout_.clip.clipDistanceCount = clipDistance_ ? std::min(clipDistance_->words, kMaxClipDistances) : 0;
@@ -65,8 +41,8 @@ void VertexStage::fillInputs(const std::vector<VertexAttribute>& attributes, uin
     if (in.builtIn >= 0) {
       // gl_VertexIndex / gl_VertexID count from 0 (GL: the index the draw fetched);
       // gl_InstanceIndex / gl_InstanceID is the instance (no base instance); others are 0.
-      bool isIndex = in.builtIn == kBuiltInVertexIndex || in.builtIn == kBuiltInVertexId;
-      bool isInstance = in.builtIn == kBuiltInInstanceIndex || in.builtIn == kBuiltInInstanceId;
+      bool isIndex = in.builtIn == spv::BuiltInVertexIndex || in.builtIn == spv::BuiltInVertexId;
+      bool isInstance = in.builtIn == spv::BuiltInInstanceIndex || in.builtIn == spv::BuiltInInstanceId;
       for (uint32_t l = 0; l < kLanes; ++l) dst[l] = isIndex ? first + std::min(l, count - 1) : isInstance ? instance : 0u;
       continue;
     }
@@ -75,7 +51,7 @@ void VertexStage::fillInputs(const std::vector<VertexAttribute>& attributes, uin
       for (const VertexAttribute& cand : attributes)
         if (cand.location == s.location) a = &cand;
       for (uint32_t c = 0; c < s.words; ++c) {
-        uint32_t fallback = (c == 3 && in.scalar == interp::ScalarKind::Float) ? floatBits(1.0f) : (c == 3 ? 1u : 0u);
+        uint32_t fallback = (c == 3 && in.scalar == interp::ScalarKind::Float) ? std::bit_cast<uint32_t>(1.0f) : (c == 3 ? 1u : 0u);
         uint32_t* comp = dst + (s.firstWord + c) * kLanes;
         for (uint32_t l = 0; l < kLanes; ++l) {
           // Lanes past `count` repeat the last vertex: they run but are never read. Instanced
@@ -93,9 +69,10 @@ void VertexStage::readOutputs(uint32_t first, uint32_t count, size_t recordBase,
   using interp::kLanes;
   const uint32_t stride = layout_.clip.stride();
   auto copy = [&](const interp::InterfaceVariable* v, uint32_t firstWord, uint32_t words, uint32_t offset) {
-    const float* src = batch_.floats(v->memoryOffset + firstWord * kLanes);
+    const uint32_t* src = batch_.words(v->memoryOffset + firstWord * kLanes);
     for (uint32_t l = 0; l < count; ++l)
-      for (uint32_t c = 0; c < words; ++c) records[(recordBase + first + l) * stride + offset + c] = src[c * kLanes + l];
+      for (uint32_t c = 0; c < words; ++c)
+        records[(recordBase + first + l) * stride + offset + c] = std::bit_cast<float>(src[c * kLanes + l]);
   };
   if (position_) copy(position_, 0, 4, 0);
   if (clipDistance_) copy(clipDistance_, 0, layout_.clip.clipDistanceCount, 4);

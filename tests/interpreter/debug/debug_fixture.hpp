@@ -10,7 +10,7 @@
 
 #include "interpreter/debug/debug_info.hpp"
 #include "interpreter/debug/recording.hpp"
-#include "tests/interpreter/glsl_program.hpp"
+#include "tests/interpreter/helpers/glsl_program.hpp"
 
 namespace pipette::test {
 
