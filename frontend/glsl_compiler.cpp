@@ -1,5 +1,6 @@
 // compileShader: the frontend's own checks first (NUL byte, #version, macro bombs), then the
-// lowering plan, glslang (parsing again for consts it cannot fold), the AST checks glslang
+// shader as written at its own version (as_written_check.hpp), the lowering plan, glslang
+// for SPIR-V (parsing again for consts it cannot fold), the AST checks glslang
 // reports without a line (missing main, recursion), SPIR-V generation, validation, optional
 // optimization, and reflection.
 #include "frontend/glsl_compiler.hpp"
@@ -8,6 +9,8 @@
 #include <cctype>
 #include <exception>
 
+#include "frontend/actionable_errors.hpp"
+#include "frontend/as_written_check.hpp"
 #include "frontend/ast_facts.hpp"
 #include "frontend/glsl_tokens.hpp"
 #include "frontend/glslang_session.hpp"
@@ -138,13 +141,28 @@ void honourUniformInitializers(ShaderStage stage, CompiledShader& out) {
   out.diagnostics.erase(std::remove_if(out.diagnostics.begin(), out.diagnostics.end(), dropped), out.diagnostics.end());
 }
 
+// The student heard about their shader from the as-written parse; of the lowered parse's messages
+// only its errors (what Pipette cannot lower) and the dropped-initializer warning that
+// honourUniformInitializers acts on are kept. Its other warnings are about the lowered text.
+void keepLoweringMessages(const std::vector<Diagnostic>& lowered, std::vector<Diagnostic>& out) {
+  for (const Diagnostic& d : lowered)
+    if (d.severity == Severity::Error || isDroppedInitializerWarning(d.message)) out.push_back(d);
+}
+
 void compileInto(const ShaderSource& src, const CompileOptions& options, CompiledShader& out) {
   SourceText source(src.text);
   out.sourceText = source.text();
   if (!checkSource(source, src.path, out.diagnostics)) return;
-  LoweringPlan plan = planLowering(findVersionDirective(source), src.stage, source.text());
+  VersionDirective version = findVersionDirective(source);
+  LoweringPlan plan = planLowering(version, src.stage, source.text());
   out.legacyNames = plan.legacyNames;
-  ParsedShader parsed = parseShader(src, source, plan, options.debugInfo, out.diagnostics);
+  std::vector<Diagnostic> asWritten = checkAsWritten(src, source, version, plan.insertions);
+  makeErrorsActionable(asWritten, source, version, src.stage);
+  out.diagnostics.insert(out.diagnostics.end(), asWritten.begin(), asWritten.end());
+  if (hasErrors(out.diagnostics)) return;
+  std::vector<Diagnostic> lowered;
+  ParsedShader parsed = parseShader(src, source, plan, options.debugInfo, GlslangTarget::Spirv, lowered);
+  keepLoweringMessages(lowered, out.diagnostics);
   if (!parsed.ok) return;
   GlslangSession& session = *parsed.session;
   out.glslVersion = session.version();

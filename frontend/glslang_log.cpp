@@ -5,6 +5,7 @@
 
 #include <cctype>
 #include <regex>
+#include <sstream>
 
 namespace pipette::frontend {
 
@@ -144,6 +145,14 @@ std::string glslType(const std::string& phrase) {
     s = m.prefix().str() + prefix + "mat" + dims + m.suffix().str();
   }
   if (std::regex_match(s, m, kArray)) s = m[2].str() + "[" + m[1].str() + "]";
+  // A built-in's phrase keeps its storage and built-in names ("fragColor vec4 FragColor"):
+  // the type is the one word that reads as one.
+  static const std::regex kTypeWord(R"(^([iubd]?vec[234]|d?mat[234](x[234])?|float|int|uint|bool|double)(\[\d*\])*$)");
+  std::istringstream words(s);
+  std::vector<std::string> types;
+  for (std::string w; words >> w;)
+    if (std::regex_match(w, kTypeWord)) types.push_back(w);
+  if (types.size() == 1) return types[0];
   size_t a = s.find_first_not_of(' '), b = s.find_last_not_of(' ');
   return a == std::string::npos ? s : s.substr(a, b - a + 1);
 }

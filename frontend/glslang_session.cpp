@@ -1,6 +1,8 @@
-// The glslang C++ API calls, in the order glslang wants them. Targets Vulkan 1.0 / SPIR-V 1.0
-// with Vulkan rules relaxed, so loose uniforms land in gl_DefaultUniformBlock (set 0, binding 0
-// unless taken) and GL-style `in`/`out` without layout(location) get locations assigned.
+// The glslang C++ API calls, in the order glslang wants them. For SPIR-V, targets Vulkan 1.0 /
+// SPIR-V 1.0 with Vulkan rules relaxed, so loose uniforms land in gl_DefaultUniformBlock (set 0,
+// binding 0 unless taken) and GL-style `in`/`out` without layout(location) get locations
+// assigned. For OpenGL, no client and no target: glslang then checks GLSL as glslangValidator
+// does without -V or -G (every version from 100 and 110 on, the compatibility profile).
 #include "frontend/glslang_session.hpp"
 
 #include <glslang/MachineIndependent/iomapper.h>
@@ -22,7 +24,8 @@ void initializeGlslangOnce() {
 
 namespace {
 
-EShMessages messageFlags(bool debugInfo) {
+EShMessages messageFlags(GlslangTarget target, bool debugInfo) {
+  if (target == GlslangTarget::OpenGl) return EShMsgDefault;
   int flags = EShMsgSpvRules | EShMsgVulkanRules;
   if (debugInfo) flags |= EShMsgDebugInfo;
   return static_cast<EShMessages>(flags);
@@ -31,8 +34,8 @@ EShMessages messageFlags(bool debugInfo) {
 }  // namespace
 
 GlslangSession::GlslangSession(const ShaderSource& source, const SourceText& text, const LoweringPlan& plan,
-                               bool debugInfo)
-    : path_(source.path), text_(text), plan_(plan), debugInfo_(debugInfo) {
+                               bool debugInfo, GlslangTarget target)
+    : path_(source.path), text_(text), plan_(plan), debugInfo_(debugInfo), target_(target) {
   initializeGlslangOnce();
   EShLanguage stage = source.stage == ShaderStage::Vertex ? EShLangVertex : EShLangFragment;
   stage_ = stage;
@@ -44,6 +47,12 @@ GlslangSession::GlslangSession(const ShaderSource& source, const SourceText& tex
   name_ = path_.c_str();
   shader_->setStringsWithLengthsAndNames(&string_, &length_, &name_, 1);
   shader_->setPreamble(plan_.preamble.c_str());
+  if (target_ == GlslangTarget::OpenGl) {
+    shader_->setEnvInput(glslang::EShSourceGlsl, stage, glslang::EShClientNone, 0);
+    shader_->setEnvClient(glslang::EShClientNone, glslang::EShTargetClientVersion(0));
+    shader_->setEnvTarget(glslang::EShTargetNone, glslang::EShTargetLanguageVersion(0));
+    return;
+  }
   shader_->setEnvInput(glslang::EShSourceGlsl, stage, glslang::EShClientVulkan, 100);
   shader_->setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_0);
   shader_->setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_0);
@@ -67,11 +76,12 @@ void GlslangSession::addLog(const char* log, std::vector<Diagnostic>& diagnostic
 }
 
 bool GlslangSession::parse(std::vector<Diagnostic>& diagnostics) {
-  EProfile profile = !plan_.forceVersion ? ENoProfile : plan_.es ? EEsProfile : ECoreProfile;
-  int defaultVersion = plan_.forceVersion ? plan_.version : 110;
+  // Without #version (or with a forced one) the plan's version and profile hold.
+  EProfile profile = plan_.es ? EEsProfile : plan_.forceVersion ? ECoreProfile : ENoProfile;
+  int defaultVersion = plan_.version > 0 ? plan_.version : 110;
   glslang::TShader::ForbidIncluder includer;
   bool ok = shader_->parse(GetDefaultResources(), defaultVersion, profile, plan_.forceVersion,
-                           false, messageFlags(debugInfo_), includer);
+                           false, messageFlags(target_, debugInfo_), includer);
   addLog(shader_->getInfoLog(), diagnostics);
   // glslang can report an error (e.g. for the compatibility profile) and still return true.
   for (const Diagnostic& d : diagnostics)
@@ -89,7 +99,7 @@ AstFacts GlslangSession::astFacts() const {
 bool GlslangSession::link(std::vector<Diagnostic>& diagnostics) {
   program_ = std::make_unique<glslang::TProgram>();
   program_->addShader(shader_.get());
-  if (!program_->link(messageFlags(debugInfo_))) {
+  if (!program_->link(messageFlags(target_, debugInfo_))) {
     addLog(program_->getInfoLog(), diagnostics);
     return false;
   }

@@ -13,6 +13,7 @@
 #include <set>
 
 #include "frontend/source_text.hpp"
+#include "frontend/version_directive.hpp"
 
 namespace pipette::frontend {
 
@@ -20,11 +21,6 @@ namespace {
 
 constexpr int kMaxRetries = 32;
 constexpr const char* kExtension = "GL_ARB_shading_language_420pack";
-
-bool isUnfoldedConstError(const Diagnostic& d) {
-  return d.message.find("'non-constant initializer'") != std::string::npos &&
-         d.message.find("not supported for this version") != std::string::npos;
-}
 
 const Diagnostic* firstError(const std::vector<Diagnostic>& ds) {
   for (const Diagnostic& d : ds)
@@ -148,10 +144,10 @@ bool demotedInitializersAreConstant(const GlslangSession& session, std::span<con
 // --- the retries ------------------------------------------------------------------------
 
 ParsedShader parseOnce(const ShaderSource& source, const SourceText& text, const LoweringPlan& plan, bool debugInfo,
-                       std::vector<Diagnostic>& diagnostics) {
+                       GlslangTarget target, std::vector<Diagnostic>& diagnostics) {
   ParsedShader p;
   p.plan = std::make_unique<LoweringPlan>(plan);
-  p.session = std::make_unique<GlslangSession>(source, text, *p.plan, debugInfo);
+  p.session = std::make_unique<GlslangSession>(source, text, *p.plan, debugInfo, target);
   p.ok = p.session->parse(diagnostics);
   return p;
 }
@@ -174,6 +170,11 @@ void append(std::vector<Diagnostic>& to, std::vector<Diagnostic>& from) {
 }
 
 }  // namespace
+
+bool isUnfoldedConstError(const Diagnostic& d) {
+  return d.message.find("'non-constant initializer'") != std::string::npos &&
+         d.message.find("not supported for this version") != std::string::npos;
+}
 
 std::optional<ConstDeclarationLines> constDeclarationAt(std::span<const GlslToken> tokens, std::string_view text,
                                                         int line) {
@@ -201,27 +202,32 @@ std::optional<ConstDeclarationLines> constDeclarationAt(std::span<const GlslToke
   return std::nullopt;
 }
 
-std::vector<SourceInsertion> readOnlyConstInsertions(std::string_view text, std::span<const ConstDeclarationLines> ds) {
+std::vector<SourceInsertion> readOnlyConstInsertions(std::string_view text, std::span<const ConstDeclarationLines> ds,
+                                                     bool lineNamesNextLine) {
   std::vector<SourceInsertion> out;
   const std::string extension(kExtension);
+  const int shift = lineNamesNextLine ? 0 : -1;
   for (const ConstDeclarationLines& d : ds) {
-    // `#line N`: the next line is line N (GLSL 3.30 and later, which is what glslang parses).
-    out.push_back({lineStartOf(text, d.startOffset), "#extension " + extension + " : enable\n#line " + std::to_string(d.first) + "\n"});
-    out.push_back({lineEndOf(text, d.endOffset), "\n#extension " + extension + " : disable\n#line " + std::to_string(d.last + 1)});
+    out.push_back({lineStartOf(text, d.startOffset),
+                   "#extension " + extension + " : enable\n#line " + std::to_string(d.first + shift) + "\n"});
+    out.push_back({lineEndOf(text, d.endOffset),
+                   "\n#extension " + extension + " : disable\n#line " + std::to_string(d.last + 1 + shift)});
   }
   return out;
 }
 
 ParsedShader parseShader(const ShaderSource& source, const SourceText& text, const LoweringPlan& plan, bool debugInfo,
-                         std::vector<Diagnostic>& diagnostics) {
+                         GlslangTarget target, std::vector<Diagnostic>& diagnostics) {
   std::vector<Diagnostic> firstDiagnostics;
-  ParsedShader first = parseOnce(source, text, plan, debugInfo, firstDiagnostics);
+  ParsedShader first = parseOnce(source, text, plan, debugInfo, target, firstDiagnostics);
   const Diagnostic* error = firstError(firstDiagnostics);
   if (first.ok || plan.es || !error || !isUnfoldedConstError(*error)) {
     append(diagnostics, firstDiagnostics);
     return first;
   }
   std::vector<GlslToken> tokens = tokenizeGlsl(text.text());
+  const VersionDirective written = findVersionDirective(text);
+  const bool lineNamesNextLine = plan.forceVersion || written.es || written.number >= 330;
   std::vector<ConstDeclarationLines> declarations;
   std::set<std::string, std::less<>> demoted;
   std::vector<Diagnostic> latest = firstDiagnostics;
@@ -232,10 +238,10 @@ ParsedShader parseShader(const ShaderSource& source, const SourceText& text, con
     declarations.push_back(*d);
     demoted.merge(declaredNames(tokens, *d));
     LoweringPlan retried = plan;
-    std::vector<SourceInsertion> more = readOnlyConstInsertions(text.text(), declarations);
+    std::vector<SourceInsertion> more = readOnlyConstInsertions(text.text(), declarations, lineNamesNextLine);
     retried.insertions.insert(retried.insertions.end(), more.begin(), more.end());
     latest.clear();
-    ParsedShader next = parseOnce(source, text, retried, debugInfo, latest);
+    ParsedShader next = parseOnce(source, text, retried, debugInfo, target, latest);
     error = firstError(latest);
     if (!next.ok && error && isUnfoldedConstError(*error)) continue;  // the next declaration
     if (!next.ok && (!error || mayComeFromDemotion(latest, text, demoted))) break;

@@ -21,6 +21,9 @@
 
 namespace pipette::frontend {
 
+// glslang's error for a const initializer it did not fold.
+bool isUnfoldedConstError(const Diagnostic& d);
+
 // A const declaration statement on whole lines [first, last] of the student's text.
 struct ConstDeclarationLines {
   int first = 0, last = 0;
@@ -35,8 +38,10 @@ std::optional<ConstDeclarationLines> constDeclarationAt(std::span<const GlslToke
                                                         int line);
 
 // The insertions that enable GL_ARB_shading_language_420pack on those lines only; `#line`
-// directives keep every line's number.
-std::vector<SourceInsertion> readOnlyConstInsertions(std::string_view text, std::span<const ConstDeclarationLines> declarations);
+// directives keep every line's number. `#line N` names the next line from GLSL 3.30 and in GLSL
+// ES, the directive's own line before (lineNamesNextLine false).
+std::vector<SourceInsertion> readOnlyConstInsertions(std::string_view text, std::span<const ConstDeclarationLines> declarations,
+                                                     bool lineNamesNextLine = true);
 
 struct ParsedShader {
   std::unique_ptr<LoweringPlan> plan;       // the session reads it until it is destroyed
@@ -47,6 +52,6 @@ struct ParsedShader {
 // GlslangSession::parse, then the retries above when the first parse stops at an unfolded const
 // initializer. The diagnostics of the parse that is kept are appended to `diagnostics`.
 ParsedShader parseShader(const ShaderSource& source, const SourceText& text, const LoweringPlan& plan, bool debugInfo,
-                         std::vector<Diagnostic>& diagnostics);
+                         GlslangTarget target, std::vector<Diagnostic>& diagnostics);
 
 }  // namespace pipette::frontend

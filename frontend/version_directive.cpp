@@ -37,7 +37,16 @@ VersionDirective findVersionDirective(const SourceText& source) {
       }
     }
     v.es = v.number == 100 || v.profile == "es";
-    break;
+    return v;
+  }
+  for (size_t i = 0; i + 2 < tokens.size(); ++i) {  // `precision mediump float;`
+    bool statement = i == 0 || tokens[i - 1].text == ";" || tokens[i - 1].text == "}" || tokens[i].firstOnLine;
+    std::string_view q = tokens[i + 1].text;
+    if (statement && tokens[i].text == "precision" && (q == "lowp" || q == "mediump" || q == "highp")) {
+      v.precisionImpliesEs = v.es = true;
+      v.number = 100;
+      break;
+    }
   }
   return v;
 }

@@ -1,5 +1,6 @@
 // The shader's `#version` line as written, checked against the GLSL versions that exist, so
-// `#version 999` gets a line and column (glslang says only "version not supported").
+// `#version 999` gets a line and column (glslang says only "version not supported"), and the
+// dialect a file without one is written in.
 #pragma once
 #include <optional>
 #include <string>
@@ -10,9 +11,12 @@
 namespace pipette::frontend {
 
 struct VersionDirective {
-  bool present = false;  // no #version means GLSL 1.10
+  bool present = false;  // no #version means GLSL 1.10, or GLSL ES 1.00 (see precisionImpliesEs)
   int number = 110;
   bool es = false;       // `#version 100` and `#version 3x0 es`
+  // No #version, but a `precision` statement: WebGL 1 code, which is GLSL ES 1.00 (number 100,
+  // es). Desktop GLSL has no precision statement before 1.30, so no desktop driver takes it.
+  bool precisionImpliesEs = false;
   std::string profile;   // "core", "compatibility", "es" or empty, as written
   int line = 0;
   int numberColumn = 0;

@@ -7,3 +7,17 @@ file(GLOB FRONTEND_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_
 pipette_add_test(frontend_tests SOURCES ${FRONTEND_TEST_SOURCES} LIBS pipette_frontend)
 target_compile_definitions(frontend_tests PRIVATE PIPETTE_COMPILE_CLI="$<TARGET_FILE:pipette_compile_cli>")
 add_dependencies(frontend_tests pipette_compile_cli)
+
+# The Mesa reference for the accept/reject corpus (tests/frontend/corpus): mesa_compile compiles
+# and links with llvmpipe on an EGL surfaceless display.
+find_package(OpenGL COMPONENTS EGL)
+if(OpenGL_EGL_FOUND)
+  add_executable(mesa_compile mesa_compile.cpp)
+  target_link_libraries(mesa_compile PRIVATE pipette_frontend OpenGL::EGL)
+  target_compile_definitions(frontend_tests PRIVATE PIPETTE_MESA_COMPILE="$<TARGET_FILE:mesa_compile>")
+  add_dependencies(frontend_tests mesa_compile)
+else()
+  # The corpus test then fails, saying why: Mesa is the reference, not an option.
+  message(WARNING "Mesa EGL not found: the corpus test will fail (run scripts/setup.sh)")
+  target_compile_definitions(frontend_tests PRIVATE PIPETTE_MESA_COMPILE="")
+endif()

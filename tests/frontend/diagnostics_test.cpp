@@ -202,8 +202,10 @@ TEST(Diagnostics, SyntaxErrorLine) {
   ASSERT_FALSE(s.ok);
   const Diagnostic* d = firstError(s.diagnostics);
   ASSERT_NE(d, nullptr);
-  EXPECT_EQ(d->line, 5);  // glslang notices at the next token
-  EXPECT_EQ(d->column, 3) << allDiagnostics(s);
+  // glslang notices at the next token (5:3); the `;` is missing at the end of line 4.
+  EXPECT_EQ(d->line, 4);
+  EXPECT_EQ(d->column, 16) << allDiagnostics(s);
+  EXPECT_EQ(d->message, "missing ';' at the end of this line");
 }
 
 }  // namespace pipette::frontend::test

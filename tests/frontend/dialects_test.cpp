@@ -310,9 +310,15 @@ void main() {
   expectCompiles(fs);
   ASSERT_EQ(fs.reflection.samplers.size(), 1u);
   EXPECT_EQ(fs.reflection.samplers[0].name, "pipette_texture");
-  CompiledShader es = compileFs("precision mediump float;\nuniform sampler2D texture;\nuniform sampler2DShadow depth;\n"
-                                "varying vec2 uv;\nvoid main() { float flat = 1.0; gl_FragColor = texture2D(texture, uv) * flat; }\n");
+  // No #version but a precision statement: GLSL ES 1.00, where smooth and layout are names too
+  // (and flat and sampler2DShadow are reserved words).
+  CompiledShader es = compileFs("precision mediump float;\nuniform sampler2D texture;\n"
+                                "varying vec2 uv;\nvoid main() { float smooth = 1.0; float layout = 0.5;\n"
+                                "  gl_FragColor = texture2D(texture, uv) * smooth * layout; }\n");
   expectCompiles(es);
+  EXPECT_TRUE(es.es);
+  CompiledShader reserved = compileFs("precision mediump float;\nvoid main() { float flat = 1.0; gl_FragColor = vec4(flat); }\n");
+  EXPECT_FALSE(reserved.ok);
 }
 
 TEST(Dialects, GlDepthRangeIsAUniform) {

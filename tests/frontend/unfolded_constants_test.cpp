@@ -1,6 +1,7 @@
 // Local consts whose built-in initializer glslang cannot fold (GLSL 1.20 4.3.3 says it is a
 // constant expression): they compile as read-only variables, on the student's lines, while
 // consts that are not constant expressions, or are used where one is required, keep the error.
+// GLSL 1.30, since the hyperbolic functions are 1.30's.
 #include <gtest/gtest.h>
 
 #include "frontend/unfolded_constants.hpp"
@@ -12,7 +13,7 @@ namespace {
 const std::string kUnfolded = "'non-constant initializer'";
 
 std::string fragment(const std::string& body) {
-  return "#version 120\nuniform float u;\nuniform sampler2D s;\nfloat f() { return 1.0; }\nvoid main()\n{\n" + body +
+  return "#version 130\nuniform float u;\nuniform sampler2D s;\nfloat f() { return 1.0; }\nvoid main()\n{\n" + body +
          "  gl_FragColor = vec4(c);\n}\n";
 }
 

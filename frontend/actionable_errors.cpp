@@ -1,0 +1,271 @@
+// The rewrites of makeErrorsActionable, each on the message glslang's log gave (already in the
+// frontend's "'token': text" form) and the student's tokens.
+#include "frontend/actionable_errors.hpp"
+
+#include <algorithm>
+#include <optional>
+#include <set>
+
+#include "frontend/builtin_functions.hpp"
+#include "frontend/closest_name.hpp"
+#include "frontend/glsl_tokens.hpp"
+#include "frontend/legacy_builtins.hpp"
+
+namespace pipette::frontend {
+
+namespace {
+
+struct Context {
+  const SourceText& text;
+  const VersionDirective& version;
+  ShaderStage stage;
+  std::vector<GlslToken> tokens;
+  std::optional<BuiltInFunctions> builtIns;  // made on first need: glslang writes ~200 KB of prototypes
+
+  const BuiltInFunctions& functions() {
+    if (!builtIns) builtIns.emplace(version, stage);
+    return *builtIns;
+  }
+};
+
+// "'name': text" -> name; empty when the message names no token.
+std::string quotedToken(const std::string& message) {
+  if (!message.starts_with("'")) return {};
+  size_t close = message.find("': ", 1);
+  return close == std::string::npos ? std::string() : message.substr(1, close - 1);
+}
+
+bool isCore(const VersionDirective& v) {
+  return !v.es && v.profile != "compatibility" && (v.profile == "core" || v.number >= 150);
+}
+
+// --- syntax errors ------------------------------------------------------------------------
+
+// A bison token name of glslang's grammar as the student would write it.
+std::string glslTokenName(std::string_view name) {
+  static const std::pair<std::string_view, std::string_view> kNames[] = {
+      {"SEMICOLON", "';'"}, {"COMMA", "','"}, {"LEFT_PAREN", "'('"}, {"RIGHT_PAREN", "')'"},
+      {"LEFT_BRACE", "'{'"}, {"RIGHT_BRACE", "'}'"}, {"LEFT_BRACKET", "'['"}, {"RIGHT_BRACKET", "']'"},
+      {"DOT", "'.'"}, {"COLON", "':'"}, {"EQUAL", "'='"}, {"BANG", "'!'"}, {"DASH", "'-'"}, {"PLUS", "'+'"},
+      {"STAR", "'*'"}, {"SLASH", "'/'"}, {"PERCENT", "'%'"}, {"LEFT_ANGLE", "'<'"}, {"RIGHT_ANGLE", "'>'"},
+      {"QUESTION", "'?'"}, {"TILDE", "'~'"}, {"CARET", "'^'"}, {"AMPERSAND", "'&'"}, {"VERTICAL_BAR", "'|'"},
+      {"INC_OP", "'++'"}, {"DEC_OP", "'--'"}, {"EQ_OP", "'=='"}, {"NE_OP", "'!='"}, {"LE_OP", "'<='"},
+      {"GE_OP", "'>='"}, {"AND_OP", "'&&'"}, {"OR_OP", "'||'"}, {"ADD_ASSIGN", "'+='"}, {"SUB_ASSIGN", "'-='"},
+      {"MUL_ASSIGN", "'*='"}, {"DIV_ASSIGN", "'/='"}, {"IDENTIFIER", "a name"}, {"TYPE_NAME", "a type name"},
+      {"FLOATCONSTANT", "a number"}, {"INTCONSTANT", "a number"}, {"UINTCONSTANT", "a number"},
+      {"DOUBLECONSTANT", "a number"}, {"BOOLCONSTANT", "true or false"}, {"$end", "the end of the file"}};
+  for (auto [bison, glsl] : kNames)
+    if (name == bison) return std::string(glsl);
+  std::string word(name);  // keywords: ELSE -> 'else'
+  std::transform(word.begin(), word.end(), word.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return "'" + word + "'";
+}
+
+// "syntax error, unexpected ELSE, expecting RIGHT_BRACE" -> "syntax error: unexpected 'else', expected '}'".
+std::string prettifySyntaxError(const std::string& message) {
+  size_t unexpected = message.find("unexpected ");
+  if (unexpected == std::string::npos) return message;
+  std::string rest = message.substr(unexpected + 11);
+  size_t comma = rest.find(", expecting ");
+  std::string what = glslTokenName(rest.substr(0, comma));
+  std::string out = "syntax error: unexpected " + what;
+  if (comma == std::string::npos) return out;
+  std::string expected = rest.substr(comma + 12), list;
+  for (size_t at = 0; at <= expected.size();) {
+    size_t next = expected.find(" or ", at);
+    std::string one = expected.substr(at, next == std::string::npos ? std::string::npos : next - at);
+    list += (list.empty() ? "" : " or ") + glslTokenName(one);
+    if (next == std::string::npos) break;
+    at = next + 4;
+  }
+  return out + ", expected " + list;
+}
+
+bool cannotEndStatement(std::string_view t) {
+  static const std::set<std::string_view> kOpen = {";", "{", "}", ",", "(", "[", "=", "+", "-", "*", "/", "%", "<",
+                                                   ">", "<=", ">=", "==", "!=", "&&", "||", "^^", "?", ":", "!", "&",
+                                                   "|", "^", "+=", "-=", "*=", "/=", "#", "."};
+  return kOpen.count(t) > 0;
+}
+
+// glslang notices a missing ';' at the next token; when that token starts a line, the `;` the
+// student forgot belongs right after the last token of the line before.
+bool pointAtMissingSemicolon(Diagnostic& d, const Context& c) {
+  if (d.message.find("expecting") == std::string::npos || d.message.find("SEMICOLON") == std::string::npos) return false;
+  auto first = std::find_if(c.tokens.begin(), c.tokens.end(), [&](const GlslToken& t) { return t.line == d.line; });
+  if (first == c.tokens.begin() || first == c.tokens.end()) return false;
+  const GlslToken& before = *(first - 1);
+  if (before.line >= d.line || cannotEndStatement(before.text)) return false;
+  auto lineStart = std::find_if(c.tokens.begin(), c.tokens.end(), [&](const GlslToken& t) { return t.line == before.line; });
+  if (lineStart->text == "#") return false;  // a preprocessor line
+  SourcePosition end = c.text.positionOf(before.offset + before.text.size());
+  d.line = end.line, d.column = end.column;
+  d.sourceLineText = std::string(c.text.line(end.line));
+  d.message = "missing ';' at the end of this line";
+  return true;
+}
+
+void explainSyntaxError(Diagnostic& d, const Context& c) {
+  if (pointAtMissingSemicolon(d, c)) return;
+  bool elseWithoutIf = d.message.find("unexpected ELSE") != std::string::npos;
+  bool endOfFile = d.message.find("unexpected $end") != std::string::npos || d.message.find("pre-mature EOF") != std::string::npos;
+  d.message = prettifySyntaxError(d.message);
+  if (elseWithoutIf) d.message += " (an 'else' must follow an if's statement or its closing '}': is a '}' missing before it?)";
+  if (!endOfFile) return;
+  long open = std::count_if(c.tokens.begin(), c.tokens.end(), [](const GlslToken& t) { return t.text == "{"; }) -
+              std::count_if(c.tokens.begin(), c.tokens.end(), [](const GlslToken& t) { return t.text == "}"; });
+  if (open > 0) d.message += " (the file ends with " + std::to_string(open) + " '{' not closed: a '}' is missing)";
+}
+
+// --- names --------------------------------------------------------------------------------
+
+// Functions the student declares: `type name(` at file scope.
+std::vector<std::string> studentFunctions(const std::vector<GlslToken>& tokens) {
+  std::vector<std::string> names;
+  int depth = 0;
+  for (size_t i = 0; i + 1 < tokens.size(); ++i) {
+    depth += tokens[i].text == "{" ? 1 : tokens[i].text == "}" ? -1 : 0;
+    if (depth == 0 && i > 0 && tokens[i].kind == GlslToken::Kind::Identifier && tokens[i + 1].text == "(" &&
+        tokens[i - 1].kind == GlslToken::Kind::Identifier)
+      names.emplace_back(tokens[i].text);
+  }
+  return names;
+}
+
+std::vector<std::string> studentIdentifiers(const std::vector<GlslToken>& tokens, const std::string& except) {
+  std::set<std::string, std::less<>> names;
+  for (const GlslToken& t : tokens)
+    if (t.kind == GlslToken::Kind::Identifier && t.text != except) names.emplace(t.text);
+  return {names.begin(), names.end()};
+}
+
+std::string didYouMean(const std::string& name, const std::vector<std::string>& candidates) {
+  std::string closest = closestName(name, candidates);
+  return closest.empty() ? "" : "; did you mean '" + closest + "'?";
+}
+
+// What a core or ES shader writes instead of a compatibility-profile name.
+std::string legacyReplacement(const LegacyBuiltin& b, ShaderStage stage) {
+  switch (legacyRole(b, stage)) {
+    case LegacyRole::Input: return "declare an 'in' variable of your own and feed it";
+    case LegacyRole::Output:
+      return b.glName.starts_with("gl_Frag") ? "declare 'out vec4 fragColor;' and assign that"
+                                             : "declare an 'out' variable of your own";
+    case LegacyRole::Uniform: return "declare a uniform of your own and set it";
+    case LegacyRole::Function:
+      if (b.glName == "ftransform") return "compute the position from matrix uniforms of your own";
+      if (b.glName.starts_with("shadow")) return "use 'texture', which returns a float for a shadow sampler";
+      return "use '" + std::string(b.loweredName.substr(1)) + "'";
+    default: return "";
+  }
+}
+
+void explainLegacyName(Diagnostic& d, const std::string& name, const Context& c) {
+  const LegacyBuiltin* b = findLegacyBuiltin(name);
+  if (!b || b->glName == "gl_DepthRange") return;
+  if (legacyRole(*b, c.stage) == LegacyRole::None) {
+    bool fragmentOnly = legacyRole(*b, ShaderStage::Fragment) != LegacyRole::None;
+    d.message += " ('" + name + "' exists only in " + (fragmentOnly ? "fragment" : "vertex") + " shaders)";
+    return;
+  }
+  if (!c.version.es && !isCore(c.version)) return;
+  std::string where = c.version.es ? "GLSL ES" : dialectName(c.version);
+  d.message += " ('" + name + "' is not part of " + where + ": " + legacyReplacement(*b, c.stage) +
+               (c.version.es ? "" : ", or write '#version " + std::to_string(c.version.number) + " compatibility'") + ")";
+}
+
+void explainUndeclaredIdentifier(Diagnostic& d, const std::string& name, const Context& c) {
+  if (findLegacyBuiltin(name)) return explainLegacyName(d, name, c);
+  static const std::pair<std::string_view, ShaderStage> kStageBuiltIns[] = {
+      {"gl_Position", ShaderStage::Vertex},   {"gl_PointSize", ShaderStage::Vertex},
+      {"gl_VertexID", ShaderStage::Vertex},   {"gl_InstanceID", ShaderStage::Vertex},
+      {"gl_FragCoord", ShaderStage::Fragment}, {"gl_FrontFacing", ShaderStage::Fragment},
+      {"gl_PointCoord", ShaderStage::Fragment}, {"gl_FragDepth", ShaderStage::Fragment}};
+  for (auto [builtIn, stage] : kStageBuiltIns)
+    if (name == builtIn && stage != c.stage)
+      return void(d.message += std::string(" ('") + name + "' exists only in " + stageName(stage) + " shaders)");
+  std::vector<std::string> candidates = studentIdentifiers(c.tokens, name);
+  for (const LegacyBuiltin& b : legacyBuiltins()) candidates.emplace_back(b.glName);
+  for (auto [builtIn, stage] : kStageBuiltIns) candidates.emplace_back(builtIn);
+  d.message += didYouMean(name, candidates);
+}
+
+// "no matching overloaded function found" is glslang's message both for a call whose arguments
+// fit no overload and for a name that is no function at all. True for the latter.
+bool explainNoMatchingFunction(Diagnostic& d, const std::string& name, Context& c, std::vector<Diagnostic>& notes) {
+  std::vector<std::string> userFunctions = studentFunctions(c.tokens);
+  bool user = std::find(userFunctions.begin(), userFunctions.end(), name) != userFunctions.end();
+  const BuiltInFunctions& builtIns = c.functions();
+  if (!user && !builtIns.has(name)) {
+    d.message = "'" + name + "': no function with this name is declared";
+    if (findLegacyBuiltin(name)) {
+      explainLegacyName(d, name, c);
+    } else if (isCore(c.version) && BuiltInFunctions(c.version, c.stage, "compatibility").has(name)) {
+      d.message += " in " + dialectName(c.version) + " (it is a compatibility-profile function: write '#version " +
+                   std::to_string(c.version.number) + " compatibility')";
+    } else {
+      std::vector<std::string> candidates = builtIns.names();
+      candidates.insert(candidates.end(), userFunctions.begin(), userFunctions.end());
+      d.message += didYouMean(name, candidates);
+    }
+    return true;
+  }
+  d.message = "'" + name + "': no overload of '" + name + "' takes arguments of these types";
+  if (user) return false;
+  const std::vector<std::string>& overloads = builtIns.overloads(name);
+  std::string list;
+  for (size_t i = 0; i < overloads.size() && i < 8; ++i) list += (i ? ", " : "") + overloads[i];
+  if (overloads.size() > 8) list += ", ...";
+  notes.push_back({Severity::Note, d.file, d.line, d.column, "the built-in '" + name + "' is " + list, ""});
+  return false;
+}
+
+// --- follow-ons ---------------------------------------------------------------------------
+
+bool mentionsAny(int line, const std::set<std::string, std::less<>>& names, const Context& c) {
+  for (const GlslToken& t : tokenizeGlsl(c.text.line(line)))
+    if (names.count(t.text)) return true;
+  return false;
+}
+
+}  // namespace
+
+std::string dialectName(const VersionDirective& v) {
+  int n = v.number;
+  std::string number = std::to_string(n / 100) + "." + (n % 100 < 10 ? "0" : "") + std::to_string(n % 100);
+  if (v.es) return "GLSL ES " + number;
+  if (v.profile == "compatibility") return "GLSL " + number + " compatibility";
+  return "GLSL " + number + (isCore(v) ? " core" : "");
+}
+
+void makeErrorsActionable(std::vector<Diagnostic>& diagnostics, const SourceText& text, const VersionDirective& version,
+                          ShaderStage stage) {
+  Context c{text, version, stage, tokenizeGlsl(text.text()), std::nullopt};
+  std::vector<Diagnostic> out;
+  std::set<int> errorLines;
+  std::set<std::string, std::less<>> undeclared;
+  for (Diagnostic& d : diagnostics) {
+    if (d.severity != Severity::Error || d.line <= 0) {
+      out.push_back(std::move(d));
+      continue;
+    }
+    // Follow-ons: another error on a line already reported, or on one using a name reported undeclared.
+    if (errorLines.count(d.line) || mentionsAny(d.line, undeclared, c)) continue;
+    errorLines.insert(d.line);
+    std::string token = quotedToken(d.message);
+    std::vector<Diagnostic> notes;
+    if (d.message.find("syntax error") != std::string::npos) {
+      explainSyntaxError(d, c);
+    } else if (d.message.ends_with("undeclared identifier") && !token.empty()) {
+      undeclared.insert(token);
+      explainUndeclaredIdentifier(d, token, c);
+    } else if (d.message.ends_with("no matching overloaded function found") && !token.empty()) {
+      if (explainNoMatchingFunction(d, token, c, notes)) undeclared.insert(token);
+    }
+    out.push_back(std::move(d));
+    out.insert(out.end(), notes.begin(), notes.end());
+  }
+  diagnostics = std::move(out);
+}
+
+}  // namespace pipette::frontend

@@ -1,0 +1,7 @@
+// expect: reject 5
+// A WebGL 1 fragment shader has no default precision for float: declare one.
+#version 100
+uniform vec4 u_color;
+void main() {
+    gl_FragColor = u_color;
+}
