@@ -1,8 +1,9 @@
-// The rewrites of makeErrorsActionable, each on the message glslang's log gave (already in the
+// The rewrites of makeDiagnosticsActionable, each on the message glslang's log gave (already in the
 // frontend's "'token': text" form) and the student's tokens.
 #include "frontend/actionable_errors.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <optional>
 #include <set>
 
@@ -10,6 +11,7 @@
 #include "frontend/closest_name.hpp"
 #include "frontend/glsl_tokens.hpp"
 #include "frontend/legacy_builtins.hpp"
+#include "frontend/version_hints.hpp"
 
 namespace pipette::frontend {
 
@@ -35,10 +37,6 @@ std::string quotedToken(const std::string& message) {
   return close == std::string::npos ? std::string() : message.substr(1, close - 1);
 }
 
-bool isCore(const VersionDirective& v) {
-  return !v.es && v.profile != "compatibility" && (v.profile == "core" || v.number >= 150);
-}
-
 // --- syntax errors ------------------------------------------------------------------------
 
 // A bison token name of glslang's grammar as the student would write it.
@@ -51,9 +49,9 @@ std::string glslTokenName(std::string_view name) {
       {"QUESTION", "'?'"}, {"TILDE", "'~'"}, {"CARET", "'^'"}, {"AMPERSAND", "'&'"}, {"VERTICAL_BAR", "'|'"},
       {"INC_OP", "'++'"}, {"DEC_OP", "'--'"}, {"EQ_OP", "'=='"}, {"NE_OP", "'!='"}, {"LE_OP", "'<='"},
       {"GE_OP", "'>='"}, {"AND_OP", "'&&'"}, {"OR_OP", "'||'"}, {"ADD_ASSIGN", "'+='"}, {"SUB_ASSIGN", "'-='"},
-      {"MUL_ASSIGN", "'*='"}, {"DIV_ASSIGN", "'/='"}, {"IDENTIFIER", "a name"}, {"TYPE_NAME", "a type name"},
-      {"FLOATCONSTANT", "a number"}, {"INTCONSTANT", "a number"}, {"UINTCONSTANT", "a number"},
-      {"DOUBLECONSTANT", "a number"}, {"BOOLCONSTANT", "true or false"}, {"$end", "the end of the file"}};
+      {"MUL_ASSIGN", "'*='"}, {"DIV_ASSIGN", "'/='"}, {"IDENTIFIER", "name"}, {"TYPE_NAME", "type name"},
+      {"FLOATCONSTANT", "number"}, {"INTCONSTANT", "number"}, {"UINTCONSTANT", "number"},
+      {"DOUBLECONSTANT", "number"}, {"BOOLCONSTANT", "true or false"}, {"$end", "end of file"}};
   for (auto [bison, glsl] : kNames)
     if (name == bison) return std::string(glsl);
   std::string word(name);  // keywords: ELSE -> 'else'
@@ -105,11 +103,26 @@ bool pointAtMissingSemicolon(Diagnostic& d, const Context& c) {
   return true;
 }
 
+// "unexpected IDENTIFIER" on a line with a word of a later version (`flat varying`,
+// `layout(location = 0) in` in 1.30): that word.
+const GlslToken* laterKeywordOnLine(const Diagnostic& d, const Context& c) {
+  for (const GlslToken& t : c.tokens)
+    if (t.line == d.line && t.kind == GlslToken::Kind::Identifier && !keywordHint(t.text, c.version).empty()) return &t;
+  return nullptr;
+}
+
 void explainSyntaxError(Diagnostic& d, const Context& c) {
   if (pointAtMissingSemicolon(d, c)) return;
+  const GlslToken* later = d.message.find("unexpected IDENTIFIER") != std::string::npos ? laterKeywordOnLine(d, c) : nullptr;
   bool elseWithoutIf = d.message.find("unexpected ELSE") != std::string::npos;
   bool endOfFile = d.message.find("unexpected $end") != std::string::npos || d.message.find("pre-mature EOF") != std::string::npos;
   d.message = prettifySyntaxError(d.message);
+  if (later) {
+    std::string word(later->text);
+    d.message = "syntax error: unexpected name '" + word + "' (" + keywordHint(word, c.version) + "; this shader is " +
+                dialectName(c.version) + ")";
+    d.column = c.text.positionOf(later->offset).column;
+  }
   if (elseWithoutIf) d.message += " (an 'else' must follow an if's statement or its closing '}': is a '}' missing before it?)";
   if (!endOfFile) return;
   long open = std::count_if(c.tokens.begin(), c.tokens.end(), [](const GlslToken& t) { return t.text == "{"; }) -
@@ -168,14 +181,16 @@ void explainLegacyName(Diagnostic& d, const std::string& name, const Context& c)
     d.message += " ('" + name + "' exists only in " + (fragmentOnly ? "fragment" : "vertex") + " shaders)";
     return;
   }
-  if (!c.version.es && !isCore(c.version)) return;
-  std::string where = c.version.es ? "GLSL ES" : dialectName(c.version);
+  if (!c.version.es && !isCoreProfile(c.version)) return;
+  std::string where = dialectName(c.version);
   d.message += " ('" + name + "' is not part of " + where + ": " + legacyReplacement(*b, c.stage) +
                (c.version.es ? "" : ", or write '#version " + std::to_string(c.version.number) + " compatibility'") + ")";
 }
 
 void explainUndeclaredIdentifier(Diagnostic& d, const std::string& name, const Context& c) {
   if (findLegacyBuiltin(name)) return explainLegacyName(d, name, c);
+  if (std::string hint = keywordHint(name, c.version); !hint.empty())
+    return void(d.message += " (" + hint + "; this shader is " + dialectName(c.version) + ")");
   static const std::pair<std::string_view, ShaderStage> kStageBuiltIns[] = {
       {"gl_Position", ShaderStage::Vertex},   {"gl_PointSize", ShaderStage::Vertex},
       {"gl_VertexID", ShaderStage::Vertex},   {"gl_InstanceID", ShaderStage::Vertex},
@@ -190,19 +205,47 @@ void explainUndeclaredIdentifier(Diagnostic& d, const std::string& name, const C
   d.message += didYouMean(name, candidates);
 }
 
+// Desktop GLSL converts int to float implicitly from 1.20 on; GLSL 1.10 and GLSL ES never do.
+bool implicitConversions(const VersionDirective& v) { return !v.es && v.number >= 120; }
+
+// The first integer literal among the arguments of the call of `name` on the error's line.
+std::string intLiteralArgument(const Diagnostic& d, const std::string& name, const Context& c) {
+  for (size_t i = 0; i + 1 < c.tokens.size(); ++i) {
+    if (c.tokens[i].line != d.line || c.tokens[i].text != name || c.tokens[i + 1].text != "(") continue;
+    int depth = 0;
+    for (size_t k = i + 1; k < c.tokens.size(); ++k) {
+      std::string_view t = c.tokens[k].text;
+      depth += t == "(" ? 1 : t == ")" ? -1 : 0;
+      if (depth == 0) break;
+      bool argumentStart = c.tokens[k - 1].text == "(" || c.tokens[k - 1].text == ",";
+      bool integer = c.tokens[k].kind == GlslToken::Kind::Number && t.find_first_not_of("0123456789") == std::string_view::npos;
+      if (depth == 1 && argumentStart && integer && k + 1 < c.tokens.size() &&
+          (c.tokens[k + 1].text == "," || c.tokens[k + 1].text == ")"))
+        return std::string(t);
+    }
+  }
+  return {};
+}
+
 // "no matching overloaded function found" is glslang's message both for a call whose arguments
 // fit no overload and for a name that is no function at all. True for the latter.
 bool explainNoMatchingFunction(Diagnostic& d, const std::string& name, Context& c, std::vector<Diagnostic>& notes) {
   std::vector<std::string> userFunctions = studentFunctions(c.tokens);
   bool user = std::find(userFunctions.begin(), userFunctions.end(), name) != userFunctions.end();
   const BuiltInFunctions& builtIns = c.functions();
-  if (!user && !builtIns.has(name)) {
+  // glslang 12 keeps texture2D(sampler2D, vec2, float) in 4.20 core, where the specification
+  // and Mesa have no texture2D at all.
+  const LegacyBuiltin* legacy = findLegacyBuiltin(name);
+  bool removed = legacy && (c.version.es ? c.version.number >= 300 : isCoreProfile(c.version) && c.version.number >= 420);
+  if (!user && (!builtIns.has(name) || removed)) {
     d.message = "'" + name + "': no function with this name is declared";
     if (findLegacyBuiltin(name)) {
       explainLegacyName(d, name, c);
-    } else if (isCore(c.version) && BuiltInFunctions(c.version, c.stage, "compatibility").has(name)) {
+    } else if (isCoreProfile(c.version) && BuiltInFunctions(c.version, c.stage, "compatibility").has(name)) {
       d.message += " in " + dialectName(c.version) + " (it is a compatibility-profile function: write '#version " +
                    std::to_string(c.version.number) + " compatibility')";
+    } else if (std::string later = laterFunctionHint(name, c.version, c.stage); !later.empty()) {
+      d.message += " in " + dialectName(c.version) + " (" + later + ")";
     } else {
       std::vector<std::string> candidates = builtIns.names();
       candidates.insert(candidates.end(), userFunctions.begin(), userFunctions.end());
@@ -210,7 +253,10 @@ bool explainNoMatchingFunction(Diagnostic& d, const std::string& name, Context& 
     }
     return true;
   }
-  d.message = "'" + name + "': no overload of '" + name + "' takes arguments of these types";
+  d.message = "'" + name + "': no overload takes arguments of these types";
+  if (!implicitConversions(c.version))
+    if (std::string literal = intLiteralArgument(d, name, c); !literal.empty())
+      d.message += " (" + conversionHint(c.version, literal) + ")";
   if (user) return false;
   const std::vector<std::string>& overloads = builtIns.overloads(name);
   std::string list;
@@ -218,6 +264,50 @@ bool explainNoMatchingFunction(Diagnostic& d, const std::string& name, Context& 
   if (overloads.size() > 8) list += ", ...";
   notes.push_back({Severity::Note, d.file, d.line, d.column, "the built-in '" + name + "' is " + list, ""});
   return false;
+}
+
+// "attribute deprecated in version 130; may be removed in future release": what to write
+// instead, and a column at the word.
+void explainDeprecation(Diagnostic& d, const Context& c) {
+  size_t deprecated = d.message.find(" deprecated in version ");
+  if (deprecated == std::string::npos) return;
+  std::string word = d.message.substr(0, deprecated);
+  if (word.size() > 2 && word.front() == '\'' && word.ends_with("':")) word = word.substr(1, word.size() - 3);
+  int since = std::atoi(d.message.c_str() + deprecated + 23);
+  VersionDirective then = c.version;
+  then.number = since, then.profile.clear();
+  std::string instead = word == "attribute" ? "in"
+                        : word == "varying" ? (c.stage == ShaderStage::Vertex ? "out" : "in")
+                                            : "";
+  d.message = "'" + word + "' is deprecated since " + dialectName(then) +
+              (instead.empty() ? "" : ": write '" + instead + "'") +
+              " (the core profile from GLSL 4.20 and GLSL ES 3.00 refuse it)";
+  if (int column = findWordColumn(d.sourceLineText, word); column > 0) d.column = column;
+}
+
+// "'float' : type requires declaration of default precision qualifier": a GLSL ES fragment
+// shader has no default float precision.
+void explainMissingPrecision(Diagnostic& d) {
+  std::string type = quotedToken(d.message);
+  d.message = "no precision for '" + type + "': a GLSL ES fragment shader has no default precision for " + type +
+              "; put 'precision mediump " + type + ";' at the top";
+}
+
+// "'switch' : Reserved word.": reserved here, a keyword in a later version.
+void explainReservedWord(Diagnostic& d, const std::string& word, const Context& c) {
+  d.message = "'" + word + "' is a reserved word in " + dialectName(c.version);
+  if (word == "attribute" || word == "varying")
+    d.message += ": write '" + std::string(word == "varying" && c.stage == ShaderStage::Vertex ? "out" : "in") + "'";
+  else if (std::string later = keywordHint(word, c.version); !later.empty())
+    d.message += " (" + later + ")";
+}
+
+// A conversion or operator error between an int and a float type.
+bool mixesIntAndFloat(const std::string& message) {
+  bool conversion = message.find("cannot convert") != std::string::npos || message.find("wrong operand types") != std::string::npos;
+  bool hasInt = message.find("'int'") != std::string::npos || message.find("'ivec") != std::string::npos;
+  bool hasFloat = message.find("'float'") != std::string::npos || message.find("'vec") != std::string::npos;
+  return conversion && hasInt && hasFloat;
 }
 
 // --- follow-ons ---------------------------------------------------------------------------
@@ -230,21 +320,14 @@ bool mentionsAny(int line, const std::set<std::string, std::less<>>& names, cons
 
 }  // namespace
 
-std::string dialectName(const VersionDirective& v) {
-  int n = v.number;
-  std::string number = std::to_string(n / 100) + "." + (n % 100 < 10 ? "0" : "") + std::to_string(n % 100);
-  if (v.es) return "GLSL ES " + number;
-  if (v.profile == "compatibility") return "GLSL " + number + " compatibility";
-  return "GLSL " + number + (isCore(v) ? " core" : "");
-}
-
-void makeErrorsActionable(std::vector<Diagnostic>& diagnostics, const SourceText& text, const VersionDirective& version,
+void makeDiagnosticsActionable(std::vector<Diagnostic>& diagnostics, const SourceText& text, const VersionDirective& version,
                           ShaderStage stage) {
   Context c{text, version, stage, tokenizeGlsl(text.text()), std::nullopt};
   std::vector<Diagnostic> out;
   std::set<int> errorLines;
   std::set<std::string, std::less<>> undeclared;
   for (Diagnostic& d : diagnostics) {
+    if (d.severity == Severity::Warning) explainDeprecation(d, c);
     if (d.severity != Severity::Error || d.line <= 0) {
       out.push_back(std::move(d));
       continue;
@@ -259,12 +342,30 @@ void makeErrorsActionable(std::vector<Diagnostic>& diagnostics, const SourceText
     } else if (d.message.ends_with("undeclared identifier") && !token.empty()) {
       undeclared.insert(token);
       explainUndeclaredIdentifier(d, token, c);
+    } else if (d.message.ends_with("type requires declaration of default precision qualifier") && !token.empty()) {
+      explainMissingPrecision(d);
+    } else if (d.message.ends_with("not supported for this version or the enabled extensions") && !token.empty()) {
+      std::string hint = featureHint(token, c.version, c.stage);
+      d.message = hint.empty() ? "'" + token + "' is not available in " + dialectName(c.version) : hint;
+    } else if (d.message.find("no longer supported in core profile") != std::string::npos &&
+               (token == "attribute" || token == "varying")) {
+      d.message += ": write '" + std::string(token == "varying" && c.stage == ShaderStage::Vertex ? "out" : "in") + "'";
+    } else if (d.message.ends_with("Reserved word.") && !token.empty()) {
+      explainReservedWord(d, token, c);
+    } else if (size_t ext = d.message.find("required extension not requested: "); ext != std::string::npos) {
+      d.message += " (put '#extension " + d.message.substr(ext + 34) + " : enable' at the top of the file)";
+    } else if (!implicitConversions(c.version) && mixesIntAndFloat(d.message)) {
+      d.message += " (" + conversionHint(c.version) + ")";
     } else if (d.message.ends_with("no matching overloaded function found") && !token.empty()) {
       if (explainNoMatchingFunction(d, token, c, notes)) undeclared.insert(token);
     }
     out.push_back(std::move(d));
     out.insert(out.end(), notes.begin(), notes.end());
   }
+  // A warning on a line that has an error says less than the error ("deprecated" next to "removed").
+  out.erase(std::remove_if(out.begin(), out.end(), [&](const Diagnostic& d) {
+              return d.severity == Severity::Warning && errorLines.count(d.line);
+            }), out.end());
   diagnostics = std::move(out);
 }
 

@@ -4,7 +4,8 @@
 // undeclared, are left out; a call to a function that does not exist at this version says so,
 // with a did-you-mean, instead of "no matching overloaded function found"; an undeclared name
 // gets a did-you-mean, and a compatibility-profile name used in a core or ES shader says where
-// it went. Syntax errors spell tokens as GLSL does (';' rather than SEMICOLON).
+// it went. Syntax errors spell tokens as GLSL does (';' rather than SEMICOLON), and glslang's
+// deprecation warnings say what to write instead.
 #pragma once
 #include <vector>
 
@@ -15,11 +16,8 @@
 
 namespace pipette::frontend {
 
-// Rewrites, drops and adds notes in place; warnings are left as they are.
-void makeErrorsActionable(std::vector<Diagnostic>& diagnostics, const SourceText& text, const VersionDirective& version,
+// Rewrites, drops and adds notes in place.
+void makeDiagnosticsActionable(std::vector<Diagnostic>& diagnostics, const SourceText& text, const VersionDirective& version,
                           ShaderStage stage);
-
-// "GLSL 1.10", "GLSL 3.30 core", "GLSL 1.50 compatibility", "GLSL ES 1.00".
-std::string dialectName(const VersionDirective& version);
 
 }  // namespace pipette::frontend

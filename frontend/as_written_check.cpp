@@ -2,6 +2,7 @@
 // names the case; the corpus in tests/frontend/corpus runs the same shaders through Mesa.
 #include "frontend/as_written_check.hpp"
 
+#include "frontend/glsl_tokens.hpp"
 #include "frontend/glslang_session.hpp"
 #include "frontend/unfolded_constants.hpp"
 
@@ -20,6 +21,28 @@ std::string preambleFor(const VersionDirective& version, ShaderStage stage) {
   return preamble;
 }
 
+// GLSL 1.20 brought float suffixes (1.0f); Mesa takes them in 1.10 with a warning, and glslang
+// refuses them. Pipette follows Mesa: the suffixes are left out of the text glslang reads, and
+// the first one gets a warning, since stricter drivers refuse it.
+void dropFloatSuffixes(const SourceText& text, const std::string& path, std::vector<SourceInsertion>& corrections,
+                       std::vector<Diagnostic>& warnings) {
+  int count = 0;
+  size_t first = 0;
+  for (const GlslToken& t : tokenizeGlsl(text.text())) {
+    bool suffixed = t.kind == GlslToken::Kind::Number && (t.text.ends_with("f") || t.text.ends_with("F")) &&
+                    !t.text.starts_with("0x") && !t.text.starts_with("0X") && t.text.find_first_of(".eE") != std::string_view::npos;
+    if (!suffixed) continue;
+    corrections.push_back({t.offset + t.text.size() - 1, "", 1});
+    if (count++ == 0) first = t.offset;
+  }
+  if (count == 0) return;
+  SourcePosition p = text.positionOf(first);
+  warnings.push_back({Severity::Warning, path, p.line, p.column,
+                      "float suffixes like 'f' came with GLSL 1.20; Mesa accepts them in GLSL 1.10, stricter drivers "
+                      "do not (write 1.0, not 1.0f)" + (count > 1 ? " (" + std::to_string(count - 1) + " more below)" : std::string()),
+                      std::string(text.line(p.line))});
+}
+
 }  // namespace
 
 std::vector<Diagnostic> checkAsWritten(const ShaderSource& source, const SourceText& text,
@@ -30,6 +53,7 @@ std::vector<Diagnostic> checkAsWritten(const ShaderSource& source, const SourceT
   plan.preamble = preambleFor(version, source.stage);
   plan.insertions.assign(corrections.begin(), corrections.end());
   std::vector<Diagnostic> diagnostics;
+  if (!version.es && version.number < 120) dropFloatSuffixes(text, source.path, plan.insertions, diagnostics);
   // With the unfolded-const retries: glslang stops at its first error, so a const it cannot fold
   // would hide whatever comes after it.
   parseShader(source, text, plan, false, GlslangTarget::OpenGl, diagnostics);

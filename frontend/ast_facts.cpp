@@ -34,17 +34,70 @@ class FactCollector : public glslang::TIntermTraverser {
       case glslang::EOpFunctionCall:
         if (current_ != kNone && node->isUserDefined())
           facts_.functions[current_].calls.push_back({node->getName().c_str(), node->getLoc().line, node->getLoc().column});
+        recordOutArguments(*node);
         return true;
       case glslang::EOpLinkerObjects:
         for (TIntermNode* child : node->getSequence())
           if (glslang::TIntermSymbol* s = child->getAsSymbolNode()) recordGlobal(*s);
         return false;
       default:
+        recordOutArguments(*node);  // built-ins with out parameters (modf, frexp, ...)
         return true;
     }
   }
 
+  bool visitBinary(glslang::TVisit, glslang::TIntermBinary* node) override {
+    if (node->getOp() >= glslang::EOpAssign && node->getOp() <= glslang::EOpRightShiftAssign) recordWrite(node->getLeft());
+    return true;
+  }
+
+  bool visitUnary(glslang::TVisit, glslang::TIntermUnary* node) override {
+    glslang::TOperator op = node->getOp();
+    if (op == glslang::EOpPostIncrement || op == glslang::EOpPostDecrement || op == glslang::EOpPreIncrement ||
+        op == glslang::EOpPreDecrement)
+      recordWrite(node->getOperand());
+    return true;
+  }
+
  private:
+  void recordOutArguments(const glslang::TIntermAggregate& call) {
+    const glslang::TQualifierList& qualifiers = call.getQualifierList();
+    const glslang::TIntermSequence& args = call.getSequence();
+    for (size_t i = 0; i < qualifiers.size() && i < args.size(); ++i)
+      if (qualifiers[i] == glslang::EvqOut || qualifiers[i] == glslang::EvqInOut)
+        if (glslang::TIntermTyped* arg = args[i]->getAsTyped()) recordWrite(arg);
+  }
+
+  // The output an l-value writes: down through indexing and swizzles to the variable, keeping
+  // the member of a block written straight through the block (gl_PerVertex's gl_Position).
+  void recordWrite(glslang::TIntermTyped* target) {
+    const glslang::TIntermSymbol* symbol = nullptr;
+    int member = -1;
+    while (target && !symbol) {
+      if ((symbol = target->getAsSymbolNode())) break;
+      glslang::TIntermBinary* b = target->getAsBinaryNode();
+      if (!b) return;
+      glslang::TOperator op = b->getOp();
+      if (op != glslang::EOpIndexDirect && op != glslang::EOpIndexIndirect && op != glslang::EOpIndexDirectStruct &&
+          op != glslang::EOpVectorSwizzle)
+        return;
+      const glslang::TIntermConstantUnion* index = b->getRight()->getAsConstantUnion();
+      if (op == glslang::EOpIndexDirectStruct && b->getLeft()->getAsSymbolNode() && index)
+        member = index->getConstArray()[0].getIConst();
+      target = b->getLeft();
+    }
+    if (!symbol || !symbol->getQualifier().isPipeOutput()) return;
+    std::string name = symbol->getName().c_str();
+    const glslang::TType& type = symbol->getType();
+    if (type.getBasicType() == glslang::EbtBlock && member >= 0 && type.isStruct() &&
+        member < static_cast<int>(type.getStruct()->size()))
+      name = (*type.getStruct())[member].type->getFieldName().c_str();
+    for (const OutputWrite& w : facts_.outputWrites)
+      if (w.name == name) return;
+    const glslang::TSourceLoc& loc = symbol->getLoc();
+    facts_.outputWrites.push_back({name, fromStudent(loc) ? loc.line : 0, fromStudent(loc) ? loc.column : 0});
+  }
+
   void recordGlobal(const glslang::TIntermSymbol& symbol) {
     GlobalDeclaration g;
     g.name = symbol.getName().c_str();

@@ -1,6 +1,7 @@
 // Facts read from glslang's AST after a successful parse that glslang itself reports without
-// a line: where each function is and whom it calls (missing `main`, recursion), and where each
-// global in/out/uniform is declared (link diagnostics, explicit locations).
+// a line: where each function is and whom it calls (missing `main`, recursion), where each
+// global in/out/uniform is declared (link diagnostics, explicit locations), and where each
+// output is first written (output_checks.hpp).
 #pragma once
 #include <string>
 #include <vector>
@@ -36,9 +37,19 @@ struct GlobalDeclaration {
   bool explicitLocation = false;
 };
 
+// The first place the code writes a stage output (an assignment, ++/--, or an out argument),
+// anywhere in the shader ("static" use, as GLSL says). `name` is the variable's, or for a member
+// of a built-in block (gl_PerVertex) the member's: "gl_Position", "fragColor", "pipette_FragColor".
+struct OutputWrite {
+  std::string name;
+  int line = 0;
+  int column = 0;
+};
+
 struct AstFacts {
   std::vector<FunctionFacts> functions;
   std::vector<GlobalDeclaration> globals;
+  std::vector<OutputWrite> outputWrites;  // one per output written, in source order of the first write
   // Bool members of uniform blocks ("uEnabled", "uLights.on"; no array indices), which SPIR-V
   // stores as uint: reflection uses this to report them as bool again.
   std::vector<std::string> boolUniforms;

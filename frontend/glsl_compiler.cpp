@@ -2,7 +2,7 @@
 // shader as written at its own version (as_written_check.hpp), the lowering plan, glslang
 // for SPIR-V (parsing again for consts it cannot fold), the AST checks glslang
 // reports without a line (missing main, recursion), SPIR-V generation, validation, optional
-// optimization, and reflection.
+// optimization, reflection, and the checks of what the shader writes and divides.
 #include "frontend/glsl_compiler.hpp"
 
 #include <algorithm>
@@ -13,10 +13,12 @@
 #include "frontend/as_written_check.hpp"
 #include "frontend/ast_facts.hpp"
 #include "frontend/glsl_tokens.hpp"
+#include "frontend/integer_division.hpp"
 #include "frontend/glslang_session.hpp"
 #include "frontend/large_stack_thread.hpp"
 #include "frontend/legacy_builtins.hpp"
 #include "frontend/macro_guard.hpp"
+#include "frontend/output_checks.hpp"
 #include "frontend/shader_lowering.hpp"
 #include "frontend/spirv_passes.hpp"
 #include "frontend/spirv_sampler_structs.hpp"
@@ -84,9 +86,30 @@ bool hasInterpolationQualifier(const SourceText& source, int line, int column) {
   return false;
 }
 
+// A member of a named interface block ("Data.color", "Data[1].color"): where the member is
+// declared inside `Data { ... }`; npos when it is not found.
+size_t findBlockMember(const std::vector<GlslToken>& tokens, const std::string& name) {
+  std::string block = name.substr(0, name.find_first_of(".[")), member = name.substr(name.rfind('.') + 1);
+  for (size_t i = 0; i + 1 < tokens.size(); ++i) {
+    if (tokens[i].text != block || tokens[i + 1].text != "{") continue;
+    for (size_t k = i + 2; k < tokens.size() && tokens[k].text != "}"; ++k)
+      if (tokens[k].text == member && tokens[k].kind == GlslToken::Kind::Identifier) return tokens[k].offset;
+  }
+  return std::string_view::npos;
+}
+
 void annotateDeclarations(const AstFacts& facts, const SourceText& source, std::vector<StageVariable>& vars) {
+  std::vector<GlslToken> tokens = tokenizeGlsl(source.text());
   for (StageVariable& v : vars) {
     if (!v.builtIn.empty()) continue;
+    if (v.memberIndex >= 0 && v.name.find('.') != std::string::npos) {
+      if (size_t at = findBlockMember(tokens, v.name); at != std::string_view::npos) {
+        SourcePosition p = source.positionOf(at);
+        v.declarationLine = p.line, v.declarationColumn = p.column;
+      }
+      v.explicitInterpolation = hasInterpolationQualifier(source, v.declarationLine, v.declarationColumn);
+      continue;
+    }
     for (const GlobalDeclaration& g : facts.globals) {
       if (g.name != v.name) continue;
       v.explicitLocation = g.explicitLocation && !v.legacy;
@@ -157,7 +180,7 @@ void compileInto(const ShaderSource& src, const CompileOptions& options, Compile
   LoweringPlan plan = planLowering(version, src.stage, source.text());
   out.legacyNames = plan.legacyNames;
   std::vector<Diagnostic> asWritten = checkAsWritten(src, source, version, plan.insertions);
-  makeErrorsActionable(asWritten, source, version, src.stage);
+  makeDiagnosticsActionable(asWritten, source, version, src.stage);
   out.diagnostics.insert(out.diagnostics.end(), asWritten.begin(), asWritten.end());
   if (hasErrors(out.diagnostics)) return;
   std::vector<Diagnostic> lowered;
@@ -178,6 +201,11 @@ void compileInto(const ShaderSource& src, const CompileOptions& options, Compile
   annotateDeclarations(facts, source, out.reflection.outputs);
   restoreBoolUniforms(facts, out.reflection.uniforms);
   honourUniformInitializers(src.stage, out);
+  std::vector<Diagnostic> outputs = checkOutputWrites(facts, out.reflection, src.stage, source, src.path);
+  std::vector<Diagnostic> divisions =
+      findTruncatingDivisions(*session.intermediate(), source, parsed.plan->insertions, src.path);
+  for (const std::vector<Diagnostic>* more : {&outputs, &divisions})
+    out.diagnostics.insert(out.diagnostics.end(), more->begin(), more->end());
   out.ok = !hasErrors(out.diagnostics);
 }
 

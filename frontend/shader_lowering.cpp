@@ -12,6 +12,7 @@
 #include "frontend/float_literals.hpp"
 #include "frontend/glsl_tokens.hpp"
 #include "frontend/legacy_builtins.hpp"
+#include "frontend/later_keywords.hpp"
 #include "frontend/legacy_texture_wrappers.hpp"
 #include "frontend/shadow_depth_mode.hpp"
 #include "frontend/unsized_array_initializers.hpp"
@@ -79,28 +80,7 @@ std::string preambleEntry(const LegacyBuiltin& b, LegacyRole role, bool redeclar
 }
 
 // Words that are keywords at the version glslang is forced to but identifiers in the version
-// the student wrote (`float mat4x2;` is legal GLSL 1.10): renamed so they stay identifiers.
-struct LaterKeyword {
-  int desktopSince;  // first desktop version where it is a keyword (0: not a keyword at 330)
-  bool esToo;        // a keyword in GLSL ES 3.10 but not in GLSL ES 1.00
-  std::string_view word;
-};
-
-constexpr LaterKeyword kLaterKeywords[] = {
-    {120, false, "mat2x2"}, {120, false, "mat2x3"}, {120, false, "mat2x4"}, {120, false, "mat3x2"},
-    {120, false, "mat3x3"}, {120, false, "mat3x4"}, {120, false, "mat4x2"}, {120, false, "mat4x3"},
-    {120, false, "mat4x4"}, {120, true, "centroid"}, {120, false, "invariant"}, {130, true, "uint"},
-    {130, true, "uvec2"}, {130, true, "uvec3"}, {130, true, "uvec4"}, {130, true, "switch"}, {130, true, "case"},
-    {130, true, "flat"}, {130, true, "smooth"}, {130, false, "noperspective"}, {130, false, "lowp"},
-    {130, false, "mediump"}, {130, false, "highp"}, {130, false, "precision"}, {130, true, "sampler2DArray"},
-    {130, true, "samplerCubeShadow"}, {130, true, "sampler2DArrayShadow"}, {130, false, "sampler1DArray"},
-    {130, true, "isampler2D"}, {130, true, "isampler3D"}, {130, true, "isamplerCube"}, {130, true, "usampler2D"},
-    {130, true, "usampler3D"}, {130, true, "usamplerCube"}, {140, true, "layout"}, {140, false, "samplerBuffer"},
-    {140, false, "sampler2DRect"}, {150, true, "sampler2DMS"}, {0, true, "buffer"}, {0, true, "shared"},
-    {0, true, "coherent"}, {0, true, "restrict"}, {0, true, "readonly"}, {0, true, "writeonly"},
-    {0, true, "atomic_uint"}, {0, true, "image2D"}, {0, true, "sample"}, {0, false, "patch"},
-    {0, false, "subroutine"}, {0, false, "double"}, {0, false, "dvec2"}, {0, false, "dvec3"}, {0, false, "dvec4"}};
-
+// the student wrote (later_keywords.hpp) are renamed so they stay identifiers.
 bool becameKeyword(const LaterKeyword& k, const VersionDirective& version, int forcedVersion) {
   if (version.es) return k.esToo && version.number == 100;
   int written = version.present ? version.number : 110;
@@ -120,7 +100,7 @@ void renameLaterKeywords(const UsageScan& scan, const VersionDirective& version,
                          std::string& preamble) {
   for (std::string_view word : kVulkanTypeNames)
     if (scan.usedAsNames.count(word)) preamble += "#define " + std::string(word) + " pipette_" + std::string(word) + "\n";
-  for (const LaterKeyword& k : kLaterKeywords)
+  for (const LaterKeyword& k : laterKeywords())
     if (scan.usedAsNames.count(k.word) && becameKeyword(k, version, forcedVersion))
       preamble += "#define " + std::string(k.word) + " pipette_" + std::string(k.word) + "\n";
 }

@@ -1,13 +1,17 @@
 // Link rules (GLSL 1.10-4.20 and ES 3.0): a statically used fragment input needs a vertex
 // output with the same name, or the same explicit location; types must match exactly, and so
 // must the interpolation qualifier (flat/smooth/noperspective). Legacy gl_Color and
-// gl_SecondaryColor read gl_FrontColor/gl_BackColor (front/back chosen by facing).
+// gl_SecondaryColor read gl_FrontColor/gl_BackColor (front/back chosen by facing). A uniform in
+// both stages has one type; in GLSL ES, one precision.
 #include "frontend/stage_linker.hpp"
 
 #include <algorithm>
+#include <map>
+#include <set>
 
 #include "frontend/closest_name.hpp"
 #include "frontend/glsl_tokens.hpp"
+#include "frontend/legacy_builtins.hpp"
 #include "frontend/source_text.hpp"
 #include "frontend/version_directive.hpp"
 
@@ -171,13 +175,15 @@ void checkBlocks(const CompiledShader& vs, const CompiledShader& fs, LinkResult&
 // use it, from ES 3.00 on always. Defaults count (a vertex shader's int is highp, a fragment
 // shader's mediump). SPIR-V tells highp from mediump/lowp only, so lowp against mediump
 // passes.
-void checkUniformPrecision(const CompiledShader& vs, const CompiledShader& fs, LinkResult& r) {
+void checkUniformPrecision(const CompiledShader& vs, const CompiledShader& fs, const std::set<std::string>& mismatched,
+                           LinkResult& r) {
   if (!vs.es || !fs.es) return;
   const bool es100 = findVersionDirective(SourceText(vs.sourceText)).number == 100 ||
                      findVersionDirective(SourceText(fs.sourceText)).number == 100;
   for (const UniformVariable& f : fs.reflection.uniforms)
     for (const UniformVariable& v : vs.reflection.uniforms) {
       if (v.name != f.name || v.blockName != f.blockName || v.relaxedPrecision == f.relaxedPrecision) continue;
+      if (mismatched.count(f.name.substr(0, f.name.find_first_of(".[")))) continue;  // reported as a type mismatch
       if (es100 && !(v.used && f.used)) continue;
       auto precision = [](const UniformVariable& u) { return u.relaxedPrecision ? "mediump or lowp" : "highp"; };
       Diagnostic d{Severity::Error, fs.path, 0, 0,
@@ -193,6 +199,70 @@ void checkUniformPrecision(const CompiledShader& vs, const CompiledShader& fs, L
       }
       r.diagnostics.push_back(d);
     }
+}
+
+// --- uniforms declared in both stages ------------------------------------------------------
+
+// The default block's uniforms and the samplers, by the name the student declared ("light" for
+// "light.position"): each leaf as "path type[size]", in a fixed order.
+std::map<std::string, std::vector<std::string>> uniformShapes(const Reflection& r) {
+  std::map<std::string, std::vector<std::string>> shapes;
+  auto add = [&](const std::string& name, const std::string& type, int arraySize) {
+    std::string leaf = name + " " + type + (arraySize > 0 ? "[" + std::to_string(arraySize) + "]" : "");
+    shapes[name.substr(0, name.find_first_of(".["))].push_back(leaf);
+  };
+  for (const UniformVariable& u : r.uniforms)
+    if (u.blockName == "gl_DefaultUniformBlock") add(u.name, u.typeName, u.arraySize);
+  for (const SamplerBinding& s : r.samplers) add(s.name, s.typeName, s.arraySize);
+  for (auto& [root, leaves] : shapes) std::sort(leaves.begin(), leaves.end());
+  return shapes;
+}
+
+// The type of a root as written when it is one leaf ("vec3", "sampler2D[4]"), else "a struct".
+std::string describeShape(const std::vector<std::string>& leaves) {
+  if (leaves.size() == 1 && leaves[0].find_first_of(".[") > leaves[0].find(' ')) return leaves[0].substr(leaves[0].find(' ') + 1);
+  return "a struct";
+}
+
+// Where `uniform ... name` is declared: the first mention of the name in a statement with `uniform`.
+Diagnostic atUniformDeclaration(const CompiledShader& shader, const std::string& name, Severity severity,
+                                std::string message) {
+  Diagnostic d{severity, shader.path, 0, 0, std::move(message), ""};
+  SourceText text(shader.sourceText);
+  std::vector<GlslToken> tokens = tokenizeGlsl(text.text());
+  for (size_t i = 0; i < tokens.size(); ++i) {
+    if (tokens[i].text != name) continue;
+    bool uniform = false;
+    for (size_t k = i; k-- > 0 && tokens[k].text != ";" && tokens[k].text != "}" && tokens[k].text != "{";)
+      uniform = uniform || tokens[k].text == "uniform";
+    if (!uniform) continue;
+    SourcePosition p = text.positionOf(tokens[i].offset);
+    d.line = p.line, d.column = p.column, d.sourceLineText = std::string(text.line(p.line));
+    break;
+  }
+  return d;
+}
+
+// GLSL 4.60 section 4.3.5 (and every version before): a uniform of one name in two stages of a
+// program is one uniform, so its type, struct members included, must be the same in both.
+// Returns the names reported.
+std::set<std::string> checkUniformTypes(const CompiledShader& vs, const CompiledShader& fs, LinkResult& r) {
+  std::set<std::string> mismatched;
+  std::map<std::string, std::vector<std::string>> inVertex = uniformShapes(vs.reflection);
+  for (const auto& [name, leaves] : uniformShapes(fs.reflection)) {
+    auto other = inVertex.find(name);
+    if (other == inVertex.end() || other->second == leaves) continue;
+    mismatched.insert(name);
+    std::string display = legacyDisplayName(name), here = describeShape(leaves), there = describeShape(other->second);
+    std::string types = here != there ? " is " + here + " here but " + there + " in the vertex shader"
+                                      : " has other members here than in the vertex shader";
+    r.diagnostics.push_back(atUniformDeclaration(fs, name, Severity::Error,
+                                                 "uniform '" + display + "'" + types +
+                                                     "; a uniform declared in both shaders must have the same type"));
+    r.diagnostics.push_back(atUniformDeclaration(vs, name, Severity::Note,
+                                                 "'" + display + "' is declared " + (here != there ? there + " " : "") + "here"));
+  }
+  return mismatched;
 }
 
 }  // namespace
@@ -214,7 +284,8 @@ LinkResult linkStages(const CompiledShader& vs, const CompiledShader& fs) {
     r.varyings.push_back(link);
   }
   checkBlocks(vs, fs, r);
-  checkUniformPrecision(vs, fs, r);
+  std::set<std::string> mismatched = checkUniformTypes(vs, fs, r);
+  checkUniformPrecision(vs, fs, mismatched, r);
   r.ok = !hasErrors(r.diagnostics);
   return r;
 }

@@ -1,5 +1,6 @@
 // The GL link check between a vertex and a fragment shader, which glslang does not do: every
-// fragment input the code reads must be a vertex output of the same type and interpolation.
+// fragment input the code reads must be a vertex output of the same type and interpolation, and
+// a uniform declared in both must have the same type in both.
 // The result says which vertex output feeds which fragment input (names and locations).
 #pragma once
 #include <string>

@@ -51,6 +51,18 @@ VersionDirective findVersionDirective(const SourceText& source) {
   return v;
 }
 
+bool isCoreProfile(const VersionDirective& v) {
+  return !v.es && v.profile != "compatibility" && (v.profile == "core" || v.number >= 150);
+}
+
+std::string dialectName(const VersionDirective& v) {
+  int n = v.number;
+  std::string number = std::to_string(n / 100) + "." + (n % 100 < 10 ? "0" : "") + std::to_string(n % 100);
+  if (v.es) return "GLSL ES " + number;
+  if (v.profile == "compatibility") return "GLSL " + number + " compatibility";
+  return "GLSL " + number + (isCoreProfile(v) ? " core" : "");
+}
+
 std::optional<Diagnostic> checkVersionDirective(const VersionDirective& v, const SourceText& source,
                                                 const std::string& path) {
   if (!v.present) return std::nullopt;

@@ -25,6 +25,12 @@ struct VersionDirective {
 
 VersionDirective findVersionDirective(const SourceText& source);
 
+// The core profile: `core`, or 1.50 and later without a profile (GLSL 1.50 section 3.3).
+bool isCoreProfile(const VersionDirective& version);
+
+// "GLSL 1.10", "GLSL 3.30 core", "GLSL 1.50 compatibility", "GLSL ES 1.00".
+std::string dialectName(const VersionDirective& version);
+
 // An error diagnostic (with path, line, column and the line's text) when the directive names
 // a version or profile that GLSL does not have; nullopt when it is fine.
 std::optional<Diagnostic> checkVersionDirective(const VersionDirective& version,

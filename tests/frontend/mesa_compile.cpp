@@ -21,6 +21,7 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -130,21 +131,47 @@ bool readFile(const std::string& path, std::string& text) {
   return true;
 }
 
-ContextKind contextFor(const StageFile& file) {
-  fe::VersionDirective v = fe::findVersionDirective(fe::SourceText(file.text));
-  if (v.es) return ContextKind::Es;
-  if (v.profile == "core" || (v.profile.empty() && v.number >= 150)) return ContextKind::Core;
-  return ContextKind::Compatibility;
+// An ES file makes the case ES: a WebGL 1 vertex shader has neither #version nor precision, and
+// only its fragment shader tells.
+ContextKind contextFor(const std::vector<StageFile>& files) {
+  ContextKind kind = ContextKind::Compatibility;
+  for (const StageFile& file : files) {
+    fe::VersionDirective v = fe::findVersionDirective(fe::SourceText(file.text));
+    if (v.es) return ContextKind::Es;
+    if (v.profile == "core" || (v.profile.empty() && v.number >= 150)) kind = ContextKind::Core;
+  }
+  return kind;
+}
+
+// The fragment shader's inputs as `qualifiers type name` (one per declaration, at file scope):
+// `varying vec2 v_uv;`, `flat in int v_id;`, with any precision qualifier left out.
+std::vector<std::string> fragmentInputs(const std::string& text) {
+  static const std::regex kInput(
+      R"(^[ \t]*((?:(?:flat|smooth|centroid)\s+)*)(?:varying|in)\s+(?:(?:lowp|mediump|highp)\s+)?(\w+)\s+(\w+)\s*;)",
+      std::regex::multiline);
+  std::vector<std::string> out;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), kInput); it != std::sregex_iterator(); ++it)
+    out.push_back((*it)[1].str() + "|" + (*it)[2].str() + "|" + (*it)[3].str());
+  return out;
 }
 
 // The smallest other stage for a lone ES stage, in the same GLSL ES version (a program's stages
-// must share it).
+// must share it); a vertex shader writes every input the fragment shader declares, since
+// OpenGL ES refuses to link an input that no output feeds.
 std::string partnerFor(const StageFile& file) {
   bool es3 = fe::findVersionDirective(fe::SourceText(file.text)).number >= 300;
+  std::string version = es3 ? "#version 300 es\n" : "";
   if (file.stage == fe::ShaderStage::Vertex)
-    return es3 ? "#version 300 es\nprecision mediump float;\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n"
+    return es3 ? version + "precision mediump float;\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n"
                : "void main() { gl_FragColor = vec4(1.0); }\n";
-  return es3 ? "#version 300 es\nvoid main() { gl_Position = vec4(0.0); }\n" : "void main() { gl_Position = vec4(0.0); }\n";
+  std::string declarations, writes;
+  for (const std::string& input : fragmentInputs(file.text)) {
+    size_t a = input.find('|'), b = input.rfind('|');
+    std::string qualifiers = input.substr(0, a), type = input.substr(a + 1, b - a - 1), name = input.substr(b + 1);
+    declarations += qualifiers + (es3 ? "out " : "varying ") + type + " " + name + ";\n";
+    writes += "  " + name + " = " + type + "(0);\n";
+  }
+  return version + declarations + "void main() {\n" + writes + "  gl_Position = vec4(0.0);\n}\n";
 }
 
 void printLog(const std::string& log) {
@@ -203,7 +230,7 @@ bool runCase(Contexts& contexts, const std::string& spec) {
     start = plus + 1;
   }
   Gl gl;
-  ContextKind kind = contextFor(files.front());
+  ContextKind kind = contextFor(files);
   if (!contexts.use(kind, gl)) return std::fprintf(stderr, "mesa_compile: Mesa made no context for '%s'\n", spec.c_str()), false;
   std::printf("case %s\n", spec.c_str());
   std::vector<GLuint> shaders;

@@ -1,6 +1,6 @@
 // expect: accept
-// warning: 5
 // warning: 6
+// warning: 7
 // attribute and varying are deprecated from GLSL 1.30 on: compiled, with a warning.
 #version 130
 attribute vec4 position;

@@ -1,4 +1,4 @@
-// expect: reject 4
+// expect: reject 5
 // The same interface block with different members in the two stages is a link error.
 #version 150
 in Data {

@@ -1,5 +1,5 @@
-// expect: reject 12
-// An `if` block whose closing brace went missing: the file ends inside main().
+// expect: reject 10
+// An `if` block whose closing brace went missing: the `else` comes inside the block.
 #version 330 core
 out vec4 FragColor;
 uniform float t;

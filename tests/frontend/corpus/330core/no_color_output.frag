@@ -1,5 +1,5 @@
 // expect: accept
-// warning: 7
+// warning: 6
 // FragColor is declared but never assigned: the colour is undefined.
 #version 330 core
 in vec3 Normal;

@@ -1,5 +1,5 @@
 // expect: accept
-// warning: 6
+// warning: 7
 // Compiles, but gl_Position is never written: nothing will be drawn where the student expects.
 #version 330 core
 layout (location = 0) in vec3 aPos;

@@ -1,4 +1,4 @@
-// expect: reject 6
+// expect: reject 9
 // The fragment shader reads texCoord; the vertex shader writes TexCoord.
 // mesa-differs: Mesa links this below GLSL 4.20 with a warning and an undefined texCoord. GLSL
 // 4.20 on, every GLSL ES, NVIDIA's and Apple's drivers refuse it; Pipette refuses it at every

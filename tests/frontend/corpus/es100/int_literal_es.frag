@@ -1,4 +1,4 @@
-// expect: reject 6
+// expect: reject 5
 // GLSL ES has no implicit conversions at all: 1 is an int, the variable a float.
 precision mediump float;
 void main() {

@@ -1,4 +1,4 @@
-// expect: reject 5
+// expect: reject 6
 // A misplaced ternary type: in GLSL ES both branches must have the same type (no int -> float).
 precision mediump float;
 uniform float u_time;
