@@ -132,11 +132,12 @@ void explainSyntaxError(Diagnostic& d, const Context& c) {
 
 // --- names --------------------------------------------------------------------------------
 
-// Functions the student declares: `type name(` at file scope.
-std::vector<std::string> studentFunctions(const std::vector<GlslToken>& tokens) {
+// Functions the student declares (`type name(` at file scope), up to line `before` if given.
+std::vector<std::string> studentFunctions(const std::vector<GlslToken>& tokens, int before = 0) {
   std::vector<std::string> names;
   int depth = 0;
   for (size_t i = 0; i + 1 < tokens.size(); ++i) {
+    if (before > 0 && tokens[i].line > before) break;
     depth += tokens[i].text == "{" ? 1 : tokens[i].text == "}" ? -1 : 0;
     if (depth == 0 && i > 0 && tokens[i].kind == GlslToken::Kind::Identifier && tokens[i + 1].text == "(" &&
         tokens[i - 1].kind == GlslToken::Kind::Identifier)
@@ -227,11 +228,33 @@ std::string intLiteralArgument(const Diagnostic& d, const std::string& name, con
   return {};
 }
 
+// The declared type of the call's first argument when it is a plain variable (`texture(skybox,
+// ...)` with `uniform samplerCube skybox;`), else empty.
+std::string firstArgumentType(const Diagnostic& d, const std::string& name, const Context& c) {
+  for (size_t i = 0; i + 3 < c.tokens.size(); ++i) {
+    if (c.tokens[i].line != d.line || c.tokens[i].text != name || c.tokens[i + 1].text != "(") continue;
+    if (c.tokens[i + 3].text != "," && c.tokens[i + 3].text != ")") return {};
+    std::string_view argument = c.tokens[i + 2].text;
+    for (size_t k = 1; k < c.tokens.size(); ++k)
+      if (c.tokens[k].text == argument && c.tokens[k - 1].kind == GlslToken::Kind::Identifier &&
+          c.tokens[k].offset < c.tokens[i].offset)
+        return std::string(c.tokens[k - 1].text);
+    return {};
+  }
+  return {};
+}
+
 // "no matching overloaded function found" is glslang's message both for a call whose arguments
 // fit no overload and for a name that is no function at all. True for the latter.
 bool explainNoMatchingFunction(Diagnostic& d, const std::string& name, Context& c, std::vector<Diagnostic>& notes) {
   std::vector<std::string> userFunctions = studentFunctions(c.tokens);
   bool user = std::find(userFunctions.begin(), userFunctions.end(), name) != userFunctions.end();
+  std::vector<std::string> declaredAbove = studentFunctions(c.tokens, d.line);
+  if (user && std::find(declaredAbove.begin(), declaredAbove.end(), name) == declaredAbove.end()) {
+    d.message = "'" + name + "' is called before it is declared: GLSL wants a function (or its prototype, e.g. '" +
+                "float " + name + "(float x);') above its first call";
+    return true;
+  }
   const BuiltInFunctions& builtIns = c.functions();
   // glslang 12 keeps texture2D(sampler2D, vec2, float) in 4.20 core, where the specification
   // and Mesa have no texture2D at all.
@@ -246,10 +269,9 @@ bool explainNoMatchingFunction(Diagnostic& d, const std::string& name, Context& 
                    std::to_string(c.version.number) + " compatibility')";
     } else if (std::string later = laterFunctionHint(name, c.version, c.stage); !later.empty()) {
       d.message += " in " + dialectName(c.version) + " (" + later + ")";
-    } else {
-      std::vector<std::string> candidates = builtIns.names();
-      candidates.insert(candidates.end(), userFunctions.begin(), userFunctions.end());
-      d.message += didYouMean(name, candidates);
+    } else {  // the student's own functions first: a typo of theirs is likelier than of a built-in
+      std::string mine = didYouMean(name, userFunctions);
+      d.message += !mine.empty() ? mine : didYouMean(name, builtIns.names());
     }
     return true;
   }
@@ -258,11 +280,19 @@ bool explainNoMatchingFunction(Diagnostic& d, const std::string& name, Context& 
     if (std::string literal = intLiteralArgument(d, name, c); !literal.empty())
       d.message += " (" + conversionHint(c.version, literal) + ")";
   if (user) return false;
-  const std::vector<std::string>& overloads = builtIns.overloads(name);
+  std::vector<std::string> overloads = builtIns.overloads(name);
+  // With the first argument a variable of a known type, only the overloads that take it.
+  std::string first = firstArgumentType(d, name, c);
+  std::vector<std::string> fitting;
+  for (const std::string& o : overloads)
+    if (!first.empty() && (o.find("(" + first + ",") != std::string::npos || o.find("(" + first + ")") != std::string::npos))
+      fitting.push_back(o);
+  if (!fitting.empty()) overloads = fitting;
   std::string list;
   for (size_t i = 0; i < overloads.size() && i < 8; ++i) list += (i ? ", " : "") + overloads[i];
   if (overloads.size() > 8) list += ", ...";
-  notes.push_back({Severity::Note, d.file, d.line, d.column, "the built-in '" + name + "' is " + list, ""});
+  std::string which = fitting.empty() ? "the built-in '" + name + "' is " : "for a " + first + ", '" + name + "' is ";
+  notes.push_back({Severity::Note, d.file, d.line, d.column, which + list, ""});
   return false;
 }
 
@@ -344,6 +374,9 @@ void makeDiagnosticsActionable(std::vector<Diagnostic>& diagnostics, const Sourc
       explainUndeclaredIdentifier(d, token, c);
     } else if (d.message.ends_with("type requires declaration of default precision qualifier") && !token.empty()) {
       explainMissingPrecision(d);
+    } else if (token == "non-constant initializer") {
+      d.message = "'non-constant initializer': a 'const' must be initialized with a constant expression (drop "
+                  "'const' to compute the value when the shader runs)";
     } else if (d.message.ends_with("not supported for this version or the enabled extensions") && !token.empty()) {
       std::string hint = featureHint(token, c.version, c.stage);
       d.message = hint.empty() ? "'" + token + "' is not available in " + dialectName(c.version) : hint;

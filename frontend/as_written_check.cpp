@@ -48,8 +48,11 @@ void dropFloatSuffixes(const SourceText& text, const std::string& path, std::vec
 std::vector<Diagnostic> checkAsWritten(const ShaderSource& source, const SourceText& text,
                                        const VersionDirective& version, std::span<const SourceInsertion> corrections) {
   LoweringPlan plan;  // nothing forced: glslang reads the #version line itself
-  if (!version.present) plan.version = version.es ? 100 : 110;
+  if (!version.present) plan.version = version.number, plan.compatibility = version.profile == "compatibility";
   plan.es = version.es;
+  // A version a wrapper names for a text without #version is forced: glslang takes a default
+  // version of 3.00 es only as GLSL ES 1.00's missing #version line, and refuses it.
+  plan.forceVersion = !version.present && version.number != 110 && version.number != 100;
   plan.preamble = preambleFor(version, source.stage);
   plan.insertions.assign(corrections.begin(), corrections.end());
   std::vector<Diagnostic> diagnostics;

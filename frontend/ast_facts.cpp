@@ -27,6 +27,7 @@ class FactCollector : public glslang::TIntermTraverser {
         f.name = f.mangled.substr(0, f.mangled.find('('));
         f.line = node->getLoc().line, f.column = node->getLoc().column;
         f.defined = true;
+        if (f.mangled == "main(") noteTopLevelDiscard(*node);
         facts_.functions.push_back(std::move(f));
         current_ = facts_.functions.size() - 1;
         return true;
@@ -60,6 +61,17 @@ class FactCollector : public glslang::TIntermTraverser {
   }
 
  private:
+  // The function's sequence is (parameters, body); a discard among the body's own statements
+  // runs for every invocation that reaches main.
+  void noteTopLevelDiscard(glslang::TIntermAggregate& function) {
+    glslang::TIntermSequence& parts = function.getSequence();
+    glslang::TIntermAggregate* body = parts.size() > 1 ? parts[1]->getAsAggregate() : nullptr;
+    if (!body) return;
+    for (TIntermNode* statement : body->getSequence())
+      if (glslang::TIntermBranch* b = statement->getAsBranchNode(); b && b->getFlowOp() == glslang::EOpKill)
+        facts_.mainAlwaysDiscards = true;
+  }
+
   void recordOutArguments(const glslang::TIntermAggregate& call) {
     const glslang::TQualifierList& qualifiers = call.getQualifierList();
     const glslang::TIntermSequence& args = call.getSequence();

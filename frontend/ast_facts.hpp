@@ -50,6 +50,7 @@ struct AstFacts {
   std::vector<FunctionFacts> functions;
   std::vector<GlobalDeclaration> globals;
   std::vector<OutputWrite> outputWrites;  // one per output written, in source order of the first write
+  bool mainAlwaysDiscards = false;        // a `discard` statement at the top level of main's body
   // Bool members of uniform blocks ("uEnabled", "uLights.on"; no array indices), which SPIR-V
   // stores as uint: reflection uses this to report them as bool again.
   std::vector<std::string> boolUniforms;

@@ -77,7 +77,10 @@ void GlslangSession::addLog(const char* log, std::vector<Diagnostic>& diagnostic
 
 bool GlslangSession::parse(std::vector<Diagnostic>& diagnostics) {
   // Without #version (or with a forced one) the plan's version and profile hold.
-  EProfile profile = plan_.es ? EEsProfile : plan_.forceVersion ? ECoreProfile : ENoProfile;
+  EProfile profile = plan_.es              ? EEsProfile
+                     : plan_.compatibility ? ECompatibilityProfile
+                     : plan_.forceVersion  ? ECoreProfile
+                                           : ENoProfile;
   int defaultVersion = plan_.version > 0 ? plan_.version : 110;
   glslang::TShader::ForbidIncluder includer;
   bool ok = shader_->parse(GetDefaultResources(), defaultVersion, profile, plan_.forceVersion,

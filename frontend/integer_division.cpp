@@ -1,8 +1,9 @@
 // Candidates come from the tokens (`A / B` with A and B decimal integer literals, A not the right
 // operand of a tighter or equal operator, and A % B != 0); each is confirmed on the AST: glslang
 // folds `A / B` into a constant at A's location, and converting it to float folds again at the
-// same place, so a float constant there means the truncated value is used as a float. In a
-// constructor (`vec3(1/3)`) the constructor's own fold hides it; then the constructor's type says.
+// same place, so a float constant there means the truncated value is used as a float. Directly
+// in a constructor (`vec3(1/3)`, `ivec3(10/3)`) the constructor's type says, since its own fold
+// hides the division.
 #include "frontend/integer_division.hpp"
 
 #include <glslang/Include/intermediate.h>
@@ -10,6 +11,7 @@
 
 #include <charconv>
 #include <cstdio>
+#include <iterator>
 #include <map>
 #include <regex>
 
@@ -75,18 +77,52 @@ class ConstantCollector : public glslang::TIntermTraverser {
   std::map<std::pair<int, int>, bool> constants;
 };
 
-// Whether the division sits directly in a floating-point constructor's parentheses: vec3(1/3).
-bool inFloatConstructor(const std::vector<GlslToken>& tokens, size_t offset) {
+enum class Context { FloatConstructor, IntegerConstructor, Other };
+
+// The constructor whose parentheses directly hold the division, if any: vec3(1/3), ivec3(10/3).
+Context enclosingConstructor(const std::vector<GlslToken>& tokens, size_t offset) {
   static const std::regex kFloatType(R"(float|double|d?vec[234]|d?mat[234](x[234])?)");
+  static const std::regex kIntegerType(R"(u?int|[iu]vec[234])");
   int depth = 0;
   for (size_t i = tokens.size(); i-- > 0;) {
     if (tokens[i].offset >= offset) continue;
     std::string_view t = tokens[i].text;
     if (t == ")") ++depth;
-    if (t == ";" || t == "{" || t == "}") return false;
-    if (t == "(" && depth-- == 0) return i > 0 && std::regex_match(std::string(tokens[i - 1].text), kFloatType);
+    if (t == ";" || t == "{" || t == "}") return Context::Other;
+    if (t != "(" || depth-- != 0) continue;
+    std::string name = i > 0 ? std::string(tokens[i - 1].text) : "";
+    return std::regex_match(name, kFloatType)     ? Context::FloatConstructor
+           : std::regex_match(name, kIntegerType) ? Context::IntegerConstructor
+                                                  : Context::Other;
   }
-  return false;
+  return Context::Other;
+}
+
+// The first offset of the statement holding `offset` (just after the previous ';', '{' or '}').
+size_t statementStart(const std::vector<GlslToken>& tokens, size_t offset) {
+  size_t start = 0;
+  for (const GlslToken& t : tokens) {
+    if (t.offset >= offset) break;
+    if (t.text == ";" || t.text == "{" || t.text == "}") start = t.offset + 1;
+  }
+  return start;
+}
+
+// Whether the truncated value is used as a float. The folded constant at A's place says so; when
+// the whole expression around it was constant too (3.14 + 1/2), the fold that swallowed it sits
+// at the expression's leftmost operand, the nearest constant before A in the same statement.
+bool usedAsFloat(const std::map<std::pair<int, int>, bool>& constants, const std::vector<GlslToken>& tokens,
+                 const SourceText& text, std::span<const SourceInsertion> insertions, const Division& d) {
+  Context context = enclosingConstructor(tokens, d.offset);
+  if (context != Context::Other) return context == Context::FloatConstructor;
+  int line = text.positionOf(d.offset).line, column = glslangColumn(text, insertions, d.offset);
+  if (auto at = constants.find({line, column}); at != constants.end()) return at->second;
+  size_t start = statementStart(tokens, d.offset);
+  int from = text.positionOf(start).line == line ? glslangColumn(text, insertions, start) : 1;
+  auto after = constants.upper_bound({line, column});
+  if (after == constants.begin()) return false;
+  auto before = std::prev(after);
+  return before->first.first == line && before->first.second >= from && before->second;
 }
 
 std::string decimal(double v) {
@@ -106,10 +142,8 @@ std::vector<Diagnostic> findTruncatingDivisions(const glslang::TIntermediate& in
   ConstantCollector collector;
   intermediate.getTreeRoot()->traverse(&collector);
   for (const Division& d : divisions) {
+    if (!usedAsFloat(collector.constants, tokens, text, insertions, d)) continue;
     SourcePosition p = text.positionOf(d.offset);
-    auto folded = collector.constants.find({p.line, glslangColumn(text, insertions, d.offset)});
-    bool asFloat = folded != collector.constants.end() ? folded->second : inFloatConstructor(tokens, d.offset);
-    if (!asFloat) continue;
     std::string a = std::to_string(d.a), b = std::to_string(d.b);
     out.push_back({Severity::Warning, path, p.line, p.column,
                    "'" + d.text + "' divides two integers, so it is " + std::to_string(d.a / d.b) + ", not " +

@@ -17,6 +17,15 @@ Diagnostic at(Severity severity, const std::string& path, const SourceText& text
   return d;
 }
 
+// At a write: the column of the name the student wrote (a lowered legacy name comes from a macro,
+// whose expansion glslang locates at the end of the name).
+Diagnostic atWrite(Severity severity, const std::string& path, const SourceText& text, const OutputWrite& w,
+                   std::string message) {
+  Diagnostic d = at(severity, path, text, w.line, w.column, std::move(message));
+  if (int column = findWordColumn(d.sourceLineText, legacyDisplayName(w.name)); column > 0) d.column = column;
+  return d;
+}
+
 Diagnostic atMain(Severity severity, const AstFacts& facts, const std::string& path, const SourceText& text,
                   std::string message) {
   for (const FunctionFacts& f : facts.functions) {
@@ -54,11 +63,10 @@ void checkExclusiveColorOutputs(const AstFacts& facts, const Reflection& r, cons
   std::string a = legacyDisplayName(legacy->name), b = legacyDisplayName(other->name);
   const OutputWrite& later = legacy->line > other->line ? *legacy : *other;
   const OutputWrite& earlier = &later == legacy ? *other : *legacy;
-  out.push_back(at(Severity::Error, path, text, later.line, later.column,
-                   "the fragment shader writes both '" + a + "' and '" + b +
-                       "': it may write gl_FragColor, gl_FragData or outputs of its own, only one of them"));
-  out.push_back(at(Severity::Note, path, text, earlier.line, earlier.column,
-                   "'" + legacyDisplayName(earlier.name) + "' is written here"));
+  out.push_back(atWrite(Severity::Error, path, text, later,
+                        "the fragment shader writes both '" + a + "' and '" + b +
+                            "': it may write gl_FragColor, gl_FragData or outputs of its own, only one of them"));
+  out.push_back(atWrite(Severity::Note, path, text, earlier, "'" + legacyDisplayName(earlier.name) + "' is written here"));
 }
 
 void checkColorWritten(const AstFacts& facts, const Reflection& r, const std::string& path, const SourceText& text,
@@ -92,7 +100,8 @@ std::vector<Diagnostic> checkOutputWrites(const AstFacts& facts, const Reflectio
     return out;
   }
   checkExclusiveColorOutputs(facts, reflection, path, text, out);
-  if (out.empty()) checkColorWritten(facts, reflection, path, text, out);
+  // A main that discards whatever happens needs no colour (piglit's glsl-fs-discard-03).
+  if (out.empty() && !facts.mainAlwaysDiscards) checkColorWritten(facts, reflection, path, text, out);
   return out;
 }
 

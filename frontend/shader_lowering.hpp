@@ -16,6 +16,7 @@ struct LoweringPlan {
   bool forceVersion = false;  // parse at (version, es) instead of the #version written
   int version = 0;
   bool es = false;
+  bool compatibility = false;            // unforced, no #version: the profile the text is read in
   int commentOutLine = 0;                // the #version line glslang must not see (forced versions)
   std::string preamble;                  // read by glslang before the student's first line
   std::vector<std::string> legacyNames;  // legacy gl_ names (and functions) the shader uses

@@ -10,9 +10,18 @@ namespace pipette::frontend {
 enum class ShaderStage { Vertex, Fragment };
 
 struct ShaderSource {
-  std::string path;  // as the student named it; appears in every diagnostic and in OpSource
+  // As the student named it; appears in every diagnostic and in OpSource. A name in angle
+  // brackets ("<pipette full-screen vertex shader>") is text Pipette generated: no student wrote
+  // it, so it is not checked as written (glsl_compiler.hpp), only lowered.
+  std::string path;
   std::string text;  // raw file bytes (BOM, CR/LF endings and all)
   ShaderStage stage = ShaderStage::Vertex;
+  // The #version a text without one is written in, as "300 es" or "330 compatibility": for
+  // Pipette's own wrappers (Shadertoy code is WebGL 2, GLSL ES 3.00). Empty: GLSL 1.10, or
+  // GLSL ES 1.00 when the text has a precision statement (version_directive.hpp).
+  std::string versionWhenAbsent;
+
+  bool generatedByPipette() const { return path.starts_with("<") && path.ends_with(">"); }
 };
 
 // "vertex" / "fragment".

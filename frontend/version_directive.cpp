@@ -18,7 +18,7 @@ bool contains(const int* begin, const int* end, int v) { return std::find(begin,
 
 }  // namespace
 
-VersionDirective findVersionDirective(const SourceText& source) {
+VersionDirective findVersionDirective(const SourceText& source, std::string_view versionWhenAbsent) {
   VersionDirective v;
   std::vector<GlslToken> tokens = tokenizeGlsl(source.text());
   for (size_t i = 0; i + 1 < tokens.size(); ++i) {
@@ -36,6 +36,13 @@ VersionDirective findVersionDirective(const SourceText& source) {
         v.profileColumn = source.positionOf(tokens[i + 3].offset).column;
       }
     }
+    v.es = v.number == 100 || v.profile == "es";
+    return v;
+  }
+  if (!versionWhenAbsent.empty()) {  // "300 es", "330 compatibility"
+    std::vector<GlslToken> words = tokenizeGlsl(versionWhenAbsent);
+    if (!words.empty()) std::from_chars(words[0].text.data(), words[0].text.data() + words[0].text.size(), v.number);
+    if (words.size() > 1) v.profile = std::string(words[1].text);
     v.es = v.number == 100 || v.profile == "es";
     return v;
   }

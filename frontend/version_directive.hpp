@@ -4,6 +4,7 @@
 #pragma once
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "frontend/diagnostic.hpp"
 #include "frontend/source_text.hpp"
@@ -23,7 +24,9 @@ struct VersionDirective {
   int profileColumn = 0;
 };
 
-VersionDirective findVersionDirective(const SourceText& source);
+// The directive as written; without one, `versionWhenAbsent` ("300 es") when given, else 1.10 or
+// (precisionImpliesEs) ES 1.00. `present` stays false either way.
+VersionDirective findVersionDirective(const SourceText& source, std::string_view versionWhenAbsent = {});
 
 // The core profile: `core`, or 1.50 and later without a profile (GLSL 1.50 section 3.3).
 bool isCoreProfile(const VersionDirective& version);

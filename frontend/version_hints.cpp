@@ -39,6 +39,7 @@ constexpr Feature kFeatures[] = {
     {"location qualifier on input", "layout(location) on this stage's inputs", 410, 310, ""},
     {"location", "layout(location = N)", 330, 300, ""},
     {"double", "double precision", 400, 0, "float"},
+    {"constructing matrix from matrix", "matrices built from matrices", 120, 100, "mat3(m[0].xyz, m[1].xyz, m[2].xyz)"},
 };
 
 // "GLSL 4.10", "GLSL ES 3.00": a version, whatever the profile.
@@ -86,7 +87,7 @@ std::string laterFunctionHint(std::string_view name, const VersionDirective& ver
     // From 1.50 a later version keeps the shader's profile; an old shader is compatibility-like.
     std::string_view profile = version.profile.empty() && version.number < 150 ? "compatibility" : "";
     if (BuiltInFunctions(later, stage, profile).has(name))
-      return "'" + std::string(name) + "' is a " + dialectName(later) + " function";
+      return "'" + std::string(name) + "' came with " + versionName(number, version.es);
   }
   return {};
 }

@@ -20,7 +20,7 @@ std::string featureHint(std::string_view glslangFeature, const VersionDirective&
 std::string keywordHint(std::string_view word, const VersionDirective& version);
 
 // For a call of a function that this version does not have: the first later version of the same
-// kind (desktop or ES) that does, "'texture' is a GLSL 1.30 function"; empty if none.
+// kind (desktop or ES) that does, "'texture' came with GLSL 1.30"; empty if none.
 std::string laterFunctionHint(std::string_view name, const VersionDirective& version, ShaderStage stage);
 
 // For a conversion error in a dialect without implicit conversions (GLSL 1.10, GLSL ES), with

@@ -21,3 +21,16 @@ else()
   message(WARNING "Mesa EGL not found: the corpus test will fail (run scripts/setup.sh)")
   target_compile_definitions(frontend_tests PRIVATE PIPETTE_MESA_COMPILE="")
 endif()
+
+# No false warnings on piglit suiteA's shaders (the list beside the repository, Debian's piglit):
+# its own executable, since it compiles some 9,000 shaders.
+set(PIGLIT_SUITE_A ${CMAKE_SOURCE_DIR}/../shared/conformance/piglit-suiteA.txt)
+find_path(PIGLIT_ROOT tests/spec/glsl-1.10/execution
+  PATHS /usr/lib/x86_64-linux-gnu/piglit /usr/lib/piglit /usr/local/lib/piglit NO_DEFAULT_PATH)
+if(EXISTS ${PIGLIT_SUITE_A} AND PIGLIT_ROOT)
+  pipette_add_test(frontend_suiteA_warnings SOURCES suite_a_warnings.cpp LIBS pipette_frontend)
+  target_compile_definitions(frontend_suiteA_warnings PRIVATE PIPETTE_SUITE_A_LIST="${PIGLIT_SUITE_A}"
+                             PIPETTE_PIGLIT_ROOT="${PIGLIT_ROOT}")
+else()
+  message(WARNING "frontend_suiteA_warnings not built: needs ${PIGLIT_SUITE_A} and Debian's piglit (scripts/setup.sh)")
+endif()

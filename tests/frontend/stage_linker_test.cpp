@@ -1,5 +1,6 @@
 // The vertex/fragment link check: unwritten fragment inputs, type and interpolation
-// mismatches (errors naming both files and both lines), location matching, legacy colours.
+// mismatches (errors naming both files and both lines), location matching, legacy colours,
+// uniforms declared with two types.
 #include <gtest/gtest.h>
 
 #include "frontend/stage_linker.hpp"
@@ -214,6 +215,44 @@ TEST(StageLinker, InterfaceBlocksMatchByBlockName) {
   EXPECT_EQ(i->fragmentLocation - linkFor(r, "Blk.a")->fragmentLocation, 3);  // a, then m's two columns
   LinkResult other = link(vs, "#version 150\nin Blk { vec4 a; mat2 m; } fsIn;\nout vec4 c;\nvoid main() { c = fsIn.a; }\n");
   EXPECT_FALSE(other.ok);
+}
+
+// GLSL 4.3.5: a uniform in both stages is one uniform; Mesa refuses `uniform vec3 tint;` against
+// `uniform vec4 tint;`, and neither --set form could set it.
+TEST(StageLinker, UniformOfOneNameWithTwoTypesNamesBothLines) {
+  LinkResult r = link("#version 330 core\nuniform vec3 tint;\nvoid main() { gl_Position = vec4(tint, 1.0); }\n",
+                      "#version 330 core\nout vec4 c;\n\nuniform vec4 tint;\nvoid main() { c = tint; }\n");
+  ASSERT_FALSE(r.ok);
+  ASSERT_GE(r.diagnostics.size(), 2u);
+  const Diagnostic& error = r.diagnostics[0];
+  EXPECT_EQ(error.severity, Severity::Error);
+  EXPECT_EQ(error.file, "fs.frag");
+  EXPECT_EQ(error.line, 4);
+  EXPECT_EQ(error.column, 14);
+  EXPECT_NE(error.message.find("uniform 'tint' is vec4 here but vec3 in the vertex shader"), std::string::npos) << error.message;
+  const Diagnostic& note = r.diagnostics[1];
+  EXPECT_EQ(note.severity, Severity::Note);
+  EXPECT_EQ(note.file, "vs.vert");
+  EXPECT_EQ(note.line, 2);
+  EXPECT_EQ(note.column, 14);
+}
+
+TEST(StageLinker, UniformStructsAndSamplersMustMatchToo) {
+  const char* vs = "#version 330 core\nstruct Light { vec3 position; vec3 color; };\nuniform Light light;\n"
+                   "uniform sampler2D tex;\nvoid main() { gl_Position = vec4(light.position + texture(tex, vec2(0)).xyz, 1.0); }\n";
+  LinkResult other = link(vs, "#version 330 core\nstruct Light { vec3 position; float intensity; };\nuniform Light light;\n"
+                              "uniform sampler2D tex;\nout vec4 c;\nvoid main() { c = vec4(light.position * light.intensity, 1.0); }\n");
+  ASSERT_FALSE(other.ok);
+  EXPECT_NE(other.diagnostics[0].message.find("uniform 'light' has other members here"), std::string::npos)
+      << formatDiagnostics(other.diagnostics);
+  LinkResult sampler = link(vs, "#version 330 core\nstruct Light { vec3 position; vec3 color; };\nuniform Light light;\n"
+                                "uniform samplerCube tex;\nout vec4 c;\nvoid main() { c = texture(tex, light.color); }\n");
+  ASSERT_FALSE(sampler.ok);
+  EXPECT_NE(sampler.diagnostics[0].message.find("'tex' is samplerCube here but sampler2D"), std::string::npos)
+      << formatDiagnostics(sampler.diagnostics);
+  LinkResult same = link(vs, "#version 330 core\nstruct Light { vec3 position; vec3 color; };\nuniform Light light;\n"
+                             "uniform sampler2D tex;\nout vec4 c;\nvoid main() { c = texture(tex, light.color.xy); }\n");
+  EXPECT_TRUE(same.ok) << formatDiagnostics(same.diagnostics);
 }
 
 }  // namespace pipette::frontend::test
