@@ -132,20 +132,6 @@ void explainSyntaxError(Diagnostic& d, const Context& c) {
 
 // --- names --------------------------------------------------------------------------------
 
-// Functions the student declares (`type name(` at file scope), up to line `before` if given.
-std::vector<std::string> studentFunctions(const std::vector<GlslToken>& tokens, int before = 0) {
-  std::vector<std::string> names;
-  int depth = 0;
-  for (size_t i = 0; i + 1 < tokens.size(); ++i) {
-    if (before > 0 && tokens[i].line > before) break;
-    depth += tokens[i].text == "{" ? 1 : tokens[i].text == "}" ? -1 : 0;
-    if (depth == 0 && i > 0 && tokens[i].kind == GlslToken::Kind::Identifier && tokens[i + 1].text == "(" &&
-        tokens[i - 1].kind == GlslToken::Kind::Identifier)
-      names.emplace_back(tokens[i].text);
-  }
-  return names;
-}
-
 std::vector<std::string> studentIdentifiers(const std::vector<GlslToken>& tokens, const std::string& except) {
   std::set<std::string, std::less<>> names;
   for (const GlslToken& t : tokens)
@@ -247,9 +233,9 @@ std::string firstArgumentType(const Diagnostic& d, const std::string& name, cons
 // "no matching overloaded function found" is glslang's message both for a call whose arguments
 // fit no overload and for a name that is no function at all. True for the latter.
 bool explainNoMatchingFunction(Diagnostic& d, const std::string& name, Context& c, std::vector<Diagnostic>& notes) {
-  std::vector<std::string> userFunctions = studentFunctions(c.tokens);
+  std::vector<std::string> userFunctions = declaredFunctionNames(c.tokens);
   bool user = std::find(userFunctions.begin(), userFunctions.end(), name) != userFunctions.end();
-  std::vector<std::string> declaredAbove = studentFunctions(c.tokens, d.line);
+  std::vector<std::string> declaredAbove = declaredFunctionNames(c.tokens, d.line);
   if (user && std::find(declaredAbove.begin(), declaredAbove.end(), name) == declaredAbove.end()) {
     d.message = "'" + name + "' is called before it is declared: GLSL wants a function (or its prototype, e.g. '" +
                 "float " + name + "(float x);') above its first call";
@@ -296,6 +282,13 @@ bool explainNoMatchingFunction(Diagnostic& d, const std::string& name, Context& 
   return false;
 }
 
+// What replaces `attribute` and `varying` (GLSL 1.30's in/out); empty for other words.
+std::string inPlaceOf(const std::string& word, ShaderStage stage) {
+  if (word == "attribute") return "in";
+  if (word == "varying") return stage == ShaderStage::Vertex ? "out" : "in";
+  return {};
+}
+
 // "attribute deprecated in version 130; may be removed in future release": what to write
 // instead, and a column at the word.
 void explainDeprecation(Diagnostic& d, const Context& c) {
@@ -306,9 +299,7 @@ void explainDeprecation(Diagnostic& d, const Context& c) {
   int since = std::atoi(d.message.c_str() + deprecated + 23);
   VersionDirective then = c.version;
   then.number = since, then.profile.clear();
-  std::string instead = word == "attribute" ? "in"
-                        : word == "varying" ? (c.stage == ShaderStage::Vertex ? "out" : "in")
-                                            : "";
+  std::string instead = inPlaceOf(word, c.stage);
   d.message = "'" + word + "' is deprecated since " + dialectName(then) +
               (instead.empty() ? "" : ": write '" + instead + "'") +
               " (the core profile from GLSL 4.20 and GLSL ES 3.00 refuse it)";
@@ -326,8 +317,8 @@ void explainMissingPrecision(Diagnostic& d) {
 // "'switch' : Reserved word.": reserved here, a keyword in a later version.
 void explainReservedWord(Diagnostic& d, const std::string& word, const Context& c) {
   d.message = "'" + word + "' is a reserved word in " + dialectName(c.version);
-  if (word == "attribute" || word == "varying")
-    d.message += ": write '" + std::string(word == "varying" && c.stage == ShaderStage::Vertex ? "out" : "in") + "'";
+  if (!inPlaceOf(word, c.stage).empty())
+    d.message += ": write '" + inPlaceOf(word, c.stage) + "'";
   else if (std::string later = keywordHint(word, c.version); !later.empty())
     d.message += " (" + later + ")";
 }
@@ -340,6 +331,36 @@ bool mixesIntAndFloat(const std::string& message) {
   return conversion && hasInt && hasFloat;
 }
 
+// One error, by glslang's message; a name found undeclared goes into `undeclared`.
+void explainError(Diagnostic& d, Context& c, std::vector<Diagnostic>& notes, std::set<std::string, std::less<>>& undeclared) {
+  std::string token = quotedToken(d.message);
+  const std::string& m = d.message;
+  if (m.find("syntax error") != std::string::npos) {
+    explainSyntaxError(d, c);
+  } else if (m.ends_with("undeclared identifier") && !token.empty()) {
+    undeclared.insert(token);
+    explainUndeclaredIdentifier(d, token, c);
+  } else if (m.ends_with("type requires declaration of default precision qualifier") && !token.empty()) {
+    explainMissingPrecision(d);
+  } else if (token == "non-constant initializer") {
+    d.message = "'non-constant initializer': a 'const' must be initialized with a constant expression (drop "
+                "'const' to compute the value when the shader runs)";
+  } else if (m.ends_with("not supported for this version or the enabled extensions") && !token.empty()) {
+    std::string hint = featureHint(token, c.version, c.stage);
+    d.message = hint.empty() ? "'" + token + "' is not available in " + dialectName(c.version) : hint;
+  } else if (m.find("no longer supported in core profile") != std::string::npos && !inPlaceOf(token, c.stage).empty()) {
+    d.message += ": write '" + inPlaceOf(token, c.stage) + "'";
+  } else if (m.ends_with("Reserved word.") && !token.empty()) {
+    explainReservedWord(d, token, c);
+  } else if (size_t ext = m.find("required extension not requested: "); ext != std::string::npos) {
+    d.message += " (put '#extension " + m.substr(ext + 34) + " : enable' at the top of the file)";
+  } else if (!implicitConversions(c.version) && mixesIntAndFloat(m)) {
+    d.message += " (" + conversionHint(c.version) + ")";
+  } else if (m.ends_with("no matching overloaded function found") && !token.empty()) {
+    if (explainNoMatchingFunction(d, token, c, notes)) undeclared.insert(token);
+  }
+}
+
 // --- follow-ons ---------------------------------------------------------------------------
 
 bool mentionsAny(int line, const std::set<std::string, std::less<>>& names, const Context& c) {
@@ -350,8 +371,8 @@ bool mentionsAny(int line, const std::set<std::string, std::less<>>& names, cons
 
 }  // namespace
 
-void makeDiagnosticsActionable(std::vector<Diagnostic>& diagnostics, const SourceText& text, const VersionDirective& version,
-                          ShaderStage stage) {
+void makeDiagnosticsActionable(std::vector<Diagnostic>& diagnostics, const SourceText& text,
+                               const VersionDirective& version, ShaderStage stage) {
   Context c{text, version, stage, tokenizeGlsl(text.text()), std::nullopt};
   std::vector<Diagnostic> out;
   std::set<int> errorLines;
@@ -365,40 +386,15 @@ void makeDiagnosticsActionable(std::vector<Diagnostic>& diagnostics, const Sourc
     // Follow-ons: another error on a line already reported, or on one using a name reported undeclared.
     if (errorLines.count(d.line) || mentionsAny(d.line, undeclared, c)) continue;
     errorLines.insert(d.line);
-    std::string token = quotedToken(d.message);
     std::vector<Diagnostic> notes;
-    if (d.message.find("syntax error") != std::string::npos) {
-      explainSyntaxError(d, c);
-    } else if (d.message.ends_with("undeclared identifier") && !token.empty()) {
-      undeclared.insert(token);
-      explainUndeclaredIdentifier(d, token, c);
-    } else if (d.message.ends_with("type requires declaration of default precision qualifier") && !token.empty()) {
-      explainMissingPrecision(d);
-    } else if (token == "non-constant initializer") {
-      d.message = "'non-constant initializer': a 'const' must be initialized with a constant expression (drop "
-                  "'const' to compute the value when the shader runs)";
-    } else if (d.message.ends_with("not supported for this version or the enabled extensions") && !token.empty()) {
-      std::string hint = featureHint(token, c.version, c.stage);
-      d.message = hint.empty() ? "'" + token + "' is not available in " + dialectName(c.version) : hint;
-    } else if (d.message.find("no longer supported in core profile") != std::string::npos &&
-               (token == "attribute" || token == "varying")) {
-      d.message += ": write '" + std::string(token == "varying" && c.stage == ShaderStage::Vertex ? "out" : "in") + "'";
-    } else if (d.message.ends_with("Reserved word.") && !token.empty()) {
-      explainReservedWord(d, token, c);
-    } else if (size_t ext = d.message.find("required extension not requested: "); ext != std::string::npos) {
-      d.message += " (put '#extension " + d.message.substr(ext + 34) + " : enable' at the top of the file)";
-    } else if (!implicitConversions(c.version) && mixesIntAndFloat(d.message)) {
-      d.message += " (" + conversionHint(c.version) + ")";
-    } else if (d.message.ends_with("no matching overloaded function found") && !token.empty()) {
-      if (explainNoMatchingFunction(d, token, c, notes)) undeclared.insert(token);
-    }
+    explainError(d, c, notes, undeclared);
     out.push_back(std::move(d));
     out.insert(out.end(), notes.begin(), notes.end());
   }
   // A warning on a line that has an error says less than the error ("deprecated" next to "removed").
-  out.erase(std::remove_if(out.begin(), out.end(), [&](const Diagnostic& d) {
-              return d.severity == Severity::Warning && errorLines.count(d.line);
-            }), out.end());
+  out.erase(std::remove_if(out.begin(), out.end(),
+                           [&](const Diagnostic& d) { return d.severity == Severity::Warning && errorLines.count(d.line); }),
+            out.end());
   diagnostics = std::move(out);
 }
 

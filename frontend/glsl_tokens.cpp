@@ -86,4 +86,17 @@ size_t findIdentifier(std::string_view text, std::string_view word) {
   return std::string_view::npos;
 }
 
+std::vector<std::string> declaredFunctionNames(const std::vector<GlslToken>& tokens, int lastLine) {
+  std::vector<std::string> names;
+  int depth = 0;
+  for (size_t i = 0; i + 1 < tokens.size(); ++i) {
+    if (lastLine > 0 && tokens[i].line > lastLine) break;
+    depth += tokens[i].text == "{" ? 1 : tokens[i].text == "}" ? -1 : 0;
+    if (depth == 0 && i > 0 && tokens[i].kind == GlslToken::Kind::Identifier && tokens[i + 1].text == "(" &&
+        tokens[i - 1].kind == GlslToken::Kind::Identifier)
+      names.emplace_back(tokens[i].text);
+  }
+  return names;
+}
+
 }  // namespace pipette::frontend
