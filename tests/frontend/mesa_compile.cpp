@@ -180,20 +180,29 @@ void printLog(const std::string& log) {
     if (!line.empty()) std::printf("  %s\n", line.c_str());
 }
 
+// A shader's or a program's status and info log, through the matching pair of GL queries.
+template <class GetIv, class GetLog>
+std::string statusAndLog(GetIv getiv, GetLog getLog, GLuint object, GLenum status, bool& ok) {
+  GLint value = 0, logLength = 0;
+  getiv(object, status, &value);
+  getiv(object, GL_INFO_LOG_LENGTH, &logLength);
+  std::string log(size_t(logLength > 0 ? logLength : 1), '\0');
+  getLog(object, GLsizei(log.size()), nullptr, log.data());
+  ok = value != 0;
+  return log.c_str();
+}
+
 GLuint compileStage(Gl& gl, const StageFile& file, bool report) {
   GLuint shader = gl.glCreateShader(file.stage == fe::ShaderStage::Vertex ? GL_VERTEX_SHADER : GL_FRAGMENT_SHADER);
   const char* text = file.text.c_str();
   const GLint length = static_cast<GLint>(file.text.size());
   gl.glShaderSource(shader, 1, &text, &length);
   gl.glCompileShader(shader);
-  GLint ok = 0, logLength = 0;
-  gl.glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  gl.glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &logLength);
-  std::string log(size_t(logLength > 0 ? logLength : 1), '\0');
-  gl.glGetShaderInfoLog(shader, GLsizei(log.size()), nullptr, log.data());
+  bool ok = false;
+  std::string log = statusAndLog(gl.glGetShaderiv, gl.glGetShaderInfoLog, shader, GL_COMPILE_STATUS, ok);
   if (report) {
     std::printf("compile %s: %s\n", file.path.c_str(), ok ? "ok" : "error");
-    printLog(log.c_str());
+    printLog(log);
   }
   if (!ok) {
     gl.glDeleteShader(shader);
@@ -206,13 +215,10 @@ bool linkProgram(Gl& gl, const std::vector<GLuint>& shaders) {
   GLuint program = gl.glCreateProgram();
   for (GLuint s : shaders) gl.glAttachShader(program, s);
   gl.glLinkProgram(program);
-  GLint ok = 0, logLength = 0;
-  gl.glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  gl.glGetProgramiv(program, GL_INFO_LOG_LENGTH, &logLength);
-  std::string log(size_t(logLength > 0 ? logLength : 1), '\0');
-  gl.glGetProgramInfoLog(program, GLsizei(log.size()), nullptr, log.data());
+  bool ok = false;
+  std::string log = statusAndLog(gl.glGetProgramiv, gl.glGetProgramInfoLog, program, GL_LINK_STATUS, ok);
   std::printf("link: %s\n", ok ? "ok" : "error");
-  printLog(log.c_str());
+  printLog(log);
   gl.glDeleteProgram(program);
   return ok;
 }
