@@ -17,7 +17,7 @@
 namespace pipette::frontend {
 
 // Rewrites, drops and adds notes in place.
-void makeDiagnosticsActionable(std::vector<Diagnostic>& diagnostics, const SourceText& text, const VersionDirective& version,
-                          ShaderStage stage);
+void makeDiagnosticsActionable(std::vector<Diagnostic>& diagnostics, const SourceText& text,
+                               const VersionDirective& version, ShaderStage stage);
 
 }  // namespace pipette::frontend

@@ -94,7 +94,7 @@ void dropFloatSuffixes(const SourceText& text, const std::string& path, std::vec
 
 std::vector<Diagnostic> checkAsWritten(const ShaderSource& source, const SourceText& text,
                                        const VersionDirective& version, std::span<const SourceInsertion> corrections) {
-  LoweringPlan plan;  // nothing forced: glslang reads the #version line itself
+  LoweringPlan plan;  // glslang reads the #version line itself
   if (!version.present) plan.version = version.number, plan.compatibility = version.profile == "compatibility";
   plan.es = version.es;
   // A version a wrapper names for a text without #version is forced: glslang takes a default

@@ -1,9 +1,9 @@
 // The first check of every shader: glslang's OpenGL parse of the student's text at its own
-// #version and profile (no preamble, no forced version, no SPIR-V rules), so what that version
-// forbids is an error (`float f = i;` in 1.10, `ftransform()` in 3.30 core) and glslang's
-// warnings (`attribute` deprecated in 3.30 core) reach the student with their line. Only a
-// shader that passes is lowered for SPIR-V. Where glslang's verdict differs from Mesa's, which
-// is the reference (docs/glsl-versions.md), this check follows Mesa.
+// #version and profile (none of the lowering's names or forced versions, no SPIR-V rules), so
+// what that version forbids is an error (`float f = i;` in 1.10, `ftransform()` in 3.30 core)
+// and glslang's warnings (`attribute` deprecated in 3.30 core) reach the student with their
+// line. Only a shader that passes is lowered for SPIR-V. Where glslang's verdict differs from
+// Mesa's, which is the reference (docs/glsl-versions.md), this check follows Mesa.
 #pragma once
 #include <span>
 #include <vector>

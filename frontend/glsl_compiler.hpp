@@ -1,6 +1,6 @@
 // The frontend's entry point: GLSL text in, validated SPIR-V words + diagnostics + reflection
-// out. Every dialect students write (110...460, 100/300 es/310 es, legacy built-ins) is accepted
-// as written; see shader_lowering.hpp for how.
+// out. Every dialect students write (110...460, 100/300 es/310 es, legacy built-ins) is judged by
+// the rules of its own #version (as_written_check.hpp), then lowered (shader_lowering.hpp).
 #pragma once
 #include <cstdint>
 #include <string>
