@@ -19,7 +19,7 @@ struct ShaderSource {
   // The #version a text without one is written in, as "300 es" or "330 compatibility": for
   // Pipette's own wrappers (Shadertoy code is WebGL 2, GLSL ES 3.00). Empty: GLSL 1.10, or
   // GLSL ES 1.00 when the text has a precision statement (version_directive.hpp).
-  std::string versionWhenAbsent;
+  std::string versionWhenAbsent = {};
 
   bool generatedByPipette() const { return path.starts_with("<") && path.ends_with(">"); }
 };
