@@ -162,8 +162,12 @@ TEST(Corpus, PipetteGivesEachCaseItsExpectedVerdictLineAndWarnings) {
   for (const CorpusCase& c : loadCorpus()) {
     Verdict v = compileWithPipette(c);
     EXPECT_EQ(v.accept, c.accept) << c.name() << "\n" << v.log;
-    if (!c.accept && !v.accept) EXPECT_EQ(describe(v.firstError), describe(c.firstError)) << c.name() << "\n" << v.log;
-    if (c.accept && v.accept) EXPECT_TRUE(v.warnings == c.warnings) << c.name() << ": warnings differ\n" << v.log;
+    if (!c.accept && !v.accept) {
+      EXPECT_EQ(describe(v.firstError), describe(c.firstError)) << c.name() << "\n" << v.log;
+    }
+    if (c.accept && v.accept) {
+      EXPECT_TRUE(v.warnings == c.warnings) << c.name() << ": warnings differ\n" << v.log;
+    }
   }
 }
 
