@@ -2,10 +2,6 @@
 // repository root, temporary files, and reading back the pixels it wrote (in reading order:
 // row 0 is the top of the image).
 #pragma once
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <string>
 
@@ -14,26 +10,13 @@
 #include <glm/vec3.hpp>
 
 #include "pipeline/assets/image_io.hpp"
+#include "tests/helpers/run_command.hpp"
 
 namespace pipette::cli::test {
 
-struct CliRun {
-  int status = -1;
-  std::string out;  // what the command wrote to stdout (and stderr, unless asked otherwise)
-};
-
 // Runs a shell command and collects its exit status and standard output.
-inline CliRun runCommand(const std::string& command) {
-  CliRun r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
-  int status = pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using CliRun = pipette::test::CommandRun;
+using pipette::test::runCommand;
 
 // Runs `pipette ARGS` from the repository root: stdout and stderr together, or with
 // `stderrOnly` what it wrote to stderr alone.
