@@ -1,0 +1,55 @@
+// The terminal's view of a result: the total, then one block per test with a status mark,
+// its points and its indented feedback.
+#include <cstdio>
+
+#include "pipeline/grader/output_formats.hpp"
+
+namespace pipette::grader {
+namespace {
+
+std::string points(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+const char* mark(TestStatus s) {
+  switch (s) {
+    case TestStatus::Passed: return "PASS";
+    case TestStatus::Failed: return "FAIL";
+    case TestStatus::Error: return "ERROR";
+    case TestStatus::NotRun: return "SKIP";
+  }
+  return "";
+}
+
+std::string indented(const std::string& text, const char* prefix) {
+  std::string out = prefix;
+  for (char c : text) {
+    out += c;
+    if (c == '\n') out += prefix;
+  }
+  return out + "\n";
+}
+
+}  // namespace
+
+std::string formatText(const SubmissionResult& r, const OutputOptions& o) {
+  std::string out = r.assignment + ": " + r.submission + ": " + points(r.score) + " / " + points(r.maxScore) + " points\n";
+  if (!r.formatErrors.empty()) {
+    out += "\nThe submission could not be graded as it is:\n";
+    for (const std::string& e : r.formatErrors) out += indented(e, "  ");
+  }
+  for (const TestOutcome& full : r.tests) {
+    TestOutcome t = visibleOutcome(full, o);
+    char head[160];
+    std::snprintf(head, sizeof head, "\n[%s] %s  (%s / %s)\n", mark(t.status), t.name.c_str(), points(t.score).c_str(),
+                  points(t.maxScore).c_str());
+    out += head;
+    std::string text = feedbackText(t);
+    if (!text.empty()) out += indented(text, "    ");
+  }
+  return out;
+}
+
+}  // namespace pipette::grader
