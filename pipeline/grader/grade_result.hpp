@@ -68,6 +68,9 @@ struct TestOutcome {
   std::string metric;    // "tolerance", "ssim", ...
   std::vector<LabeledImage> images;  // expected, actual, difference (scene tests)
   Explanation explanation;
+  // Compile and link errors in the student's files (file:line:col, the line and a caret):
+  // they make the whole submission not gradable as it is.
+  std::vector<std::string> formatErrors;
 };
 
 struct SubmissionResult {

@@ -53,7 +53,7 @@ std::string outcomeToWire(const TestOutcome& t) {
                       {"px", Json::binary(image.image.toRgba8())}});
   Json j = {{"name", t.name}, {"score", t.score}, {"max", t.maxScore}, {"status", int(t.status)},
             {"vis", int(t.visibility)}, {"tags", t.tags}, {"summary", t.summary}, {"details", t.details},
-            {"metric", t.metric}, {"images", images}, {"explanation", explanationJson(t.explanation)}};
+            {"metric", t.metric}, {"format_errors", t.formatErrors}, {"images", images}, {"explanation", explanationJson(t.explanation)}};
   if (t.metricValue) j["value"] = *t.metricValue;
   std::vector<uint8_t> bytes = Json::to_cbor(j);
   return std::string(bytes.begin(), bytes.end());
@@ -67,6 +67,7 @@ TestOutcome outcomeFromWire(const std::string& bytes) {
   t.tags = j["tags"].get<std::vector<std::string>>();
   t.summary = j["summary"].get<std::string>(), t.details = j["details"].get<std::string>();
   t.metric = j["metric"].get<std::string>();
+  t.formatErrors = j["format_errors"].get<std::vector<std::string>>();
   if (j.contains("value")) t.metricValue = j["value"].get<double>();
   for (const Json& image : j["images"]) {
     Image img(image["w"].get<uint32_t>(), image["h"].get<uint32_t>());

@@ -1,0 +1,31 @@
+// A scene run with a given set of shader files: the scene file's objects whose shader names
+// one of the assignment's files get that file's text instead (the submission's, or the
+// reference solution's); everything else in the scene (meshes, textures, uniforms, camera)
+// is the instructor's. Returns compile diagnostics, a runtime error, or the image.
+#pragma once
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "pipeline/grader/image.hpp"
+#include "pipeline/scene.hpp"
+
+namespace pipette::grader {
+
+struct SceneRun {
+  bool compiled = false;
+  std::vector<std::string> compileErrors;  // one formatted diagnostic each (with caret)
+  std::string warnings;
+  bool rendered = false;
+  std::string runtimeError;  // "phong.frag:23: ..." when a draw failed (instruction budget)
+  Image image;
+};
+
+// Loads `scenePath` and puts `files` (name -> text) in place of the shaders they name.
+pipeline::Scene sceneWithFiles(const std::string& scenePath, const std::map<std::string, std::string>& files);
+
+// Compiles and links (and, with `render`, draws) the scene on one thread, each shader
+// invocation under `instructionBudget`.
+SceneRun runScene(const pipeline::Scene& scene, uint64_t instructionBudget, bool render);
+
+}  // namespace pipette::grader

@@ -1,0 +1,127 @@
+// Running and judging one test.
+#include "pipeline/grader/test_runner.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "pipeline/grader/image_compare.hpp"
+#include "pipeline/grader/pixel_tracer.hpp"
+#include "pipeline/grader/scene_case.hpp"
+#include "pipeline/grader/scoring.hpp"
+#include "pipeline/grader/trace_analysis.hpp"
+#include "pipeline/shader_test/shader_test_runner.hpp"
+
+namespace pipette::grader {
+namespace {
+
+TestOutcome startOutcome(const TestSpec& t) {
+  TestOutcome o;
+  o.name = t.name, o.maxScore = t.points, o.visibility = t.visibility, o.tags = t.tags;
+  o.metric = metricName(t.compare.metric);
+  return o;
+}
+
+// Compile errors are the student's: the test is an error, and the submission not gradable.
+bool reportCompileErrors(const SceneRun& run, TestOutcome& o) {
+  if (run.compiled) return false;
+  o.status = TestStatus::Error;
+  o.summary = "the shaders do not compile";
+  for (const std::string& e : run.compileErrors) o.details += e;
+  o.formatErrors = run.compileErrors;
+  return true;
+}
+
+// The trace at the worst pixel, and the comparison with the reference's trace there.
+void explainWithTrace(const pipeline::Scene& student, const TestSpec& t, const ReferenceImages& refs, Explanation& e) {
+  if (e.worstPixels.empty()) return;
+  const PixelSample& at = e.worstPixels.front();
+  e.tracedPixel = at;
+  std::unique_ptr<PixelTracer> tracer = makePixelTracer();
+  std::optional<std::vector<TraceStep>> trace = tracer->traceFragment(student, at.x, at.y, e.traceUnavailable);
+  if (!trace) return;
+  e.trace = *trace;
+  e.firstNan = describeFirstNan(e.trace);
+  if (refs.referenceFiles().empty()) return;
+  std::string why;
+  if (auto ref = tracer->traceFragment(sceneWithFiles(t.scene, refs.referenceFiles()), at.x, at.y, why))
+    e.firstDifference = describeFirstDifference(e.trace, *ref);
+}
+
+std::string explanationText(const Explanation& e) {
+  std::string out;
+  if (!e.trace.empty()) out += "Your shader at pixel (" + std::to_string(e.tracedPixel->x) + ", " + std::to_string(e.tracedPixel->y) + "):\n" + formatTrace(e.trace);
+  if (!e.firstNan.empty()) out += e.firstNan + "\n";
+  if (!e.firstDifference.empty()) out += e.firstDifference + "\n";
+  return out;
+}
+
+void runSceneTest(const TestSpec& t, const SubmissionFiles& files, const ReferenceImages& refs, TestOutcome& o) {
+  pipeline::Scene scene = sceneWithFiles(t.scene, files.contents);
+  SceneRun run = runScene(scene, t.limits.instructions, t.compare.metric != MetricKind::Compile);
+  if (reportCompileErrors(run, o)) return;
+  if (t.compare.metric == MetricKind::Compile) {
+    applyCredit(o, 1.0);
+    o.summary = "the shaders compile and link";
+    o.details = run.warnings;
+    return;
+  }
+  if (!run.rendered) {
+    o.status = TestStatus::Failed;
+    o.summary = "the shader did not finish";
+    o.details = run.runtimeError + "\n";
+    return;
+  }
+  const Image* expected = refs.find(t.name);
+  ImageVerdict v = t.probes.empty() ? judgeImage(t.compare, *expected, run.image) : judgeProbes(t.compare, t.probes, run.image);
+  applyCredit(o, v.credit);
+  o.metricValue = v.value, o.summary = v.summary, o.details = v.details, o.images = std::move(v.images);
+  o.explanation = std::move(v.explanation);
+  if (o.status != TestStatus::Passed) explainWithTrace(scene, t, refs, o.explanation);
+  o.details += explanationText(o.explanation);
+}
+
+void runShaderTestTest(const TestSpec& t, const SubmissionFiles& files, TestOutcome& o) {
+  std::ifstream in(t.shaderTest, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  shader_test::RunOptions options;
+  options.instructionBudget = t.limits.instructions;
+  shader_test::TestResult r = shader_test::runShaderTestText(t.shaderTest, substituteShaderFiles(text.str(), files.contents), options);
+  applyCredit(o, r.status == shader_test::TestStatus::Pass ? 1.0 : 0.0);
+  o.summary = std::string("piglit result: ") + shader_test::statusName(r.status);
+  for (const std::string& f : r.failures) o.details += f + "\n";
+  if (r.failures.empty() && !r.message.empty() && r.status != shader_test::TestStatus::Pass) o.details += r.message + "\n";
+  if (r.status == shader_test::TestStatus::Error) o.status = TestStatus::Error, o.details += r.diagnostics;
+}
+
+}  // namespace
+
+std::string substituteShaderFiles(const std::string& text, const std::map<std::string, std::string>& files) {
+  std::istringstream in(text);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    std::string stage = line == "[vertex shader file]" ? "vertex" : line == "[fragment shader file]" ? "fragment" : "";
+    std::string name;
+    if (!stage.empty() && std::getline(in, name)) {
+      while (!name.empty() && (name.back() == '\r' || name.back() == ' ')) name.pop_back();
+      auto it = files.find(name);
+      if (it != files.end()) {
+        out += "[" + stage + " shader]\n" + it->second + (it->second.ends_with("\n") ? "" : "\n");
+        continue;
+      }
+      out += line + "\n" + name + "\n";
+      continue;
+    }
+    out += line + "\n";
+  }
+  return out;
+}
+
+TestOutcome runTest(const TestSpec& t, const SubmissionFiles& files, const ReferenceImages& refs) {
+  TestOutcome o = startOutcome(t);
+  if (!t.shaderTest.empty()) runShaderTestTest(t, files, o);
+  else runSceneTest(t, files, refs, o);
+  return o;
+}
+
+}  // namespace pipette::grader
