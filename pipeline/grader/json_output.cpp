@@ -50,6 +50,7 @@ nlohmann::ordered_json toJson(const SubmissionResult& r) {
           {"gradable", r.gradable}, {"format_errors", r.formatErrors}, {"tests", tests}};
 }
 
+// Everything but the explanations and images, which the merge does not need.
 SubmissionResult fromJson(const nlohmann::json& j) {
   SubmissionResult r;
   r.assignment = j.at("assignment").get<std::string>();
@@ -66,6 +67,12 @@ SubmissionResult fromJson(const nlohmann::json& j) {
     std::string status = t.at("status").get<std::string>();
     for (TestStatus s : {TestStatus::Passed, TestStatus::Failed, TestStatus::Error, TestStatus::NotRun})
       if (status == testStatusName(s)) o.status = s;
+    std::string visibility = t.at("visibility").get<std::string>();
+    for (Visibility v : {Visibility::Visible, Visibility::Hidden, Visibility::AfterDueDate, Visibility::AfterPublished})
+      if (visibility == visibilityName(v)) o.visibility = v;
+    o.tags = t.at("tags").get<std::vector<std::string>>();
+    if (t.contains("metric")) o.metric = t["metric"].get<std::string>();
+    if (t.contains("value")) o.metricValue = t["value"].get<double>();
     o.summary = t.at("summary").get<std::string>();
     o.details = t.at("details").get<std::string>();
     r.tests.push_back(std::move(o));

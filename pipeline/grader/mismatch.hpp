@@ -16,7 +16,7 @@ std::optional<MismatchRegion> findMismatch(const Plane& maxChannelDifference, fl
 // The `count` worst pixels, worst first, each at least `spacing` pixels from the ones before
 // (so they show different places); ties go to the lower, then the leftmost pixel.
 std::vector<PixelSample> worstPixels(const Image& expected, const Image& actual, const Plane& difference,
-                                     size_t count = 3, uint32_t spacing = 4);
+                                     size_t count = 3, uint32_t spacing = 12);
 
 // A black -> red -> yellow -> white ramp of `error` scaled so that `full` is white.
 Image heatImage(const Plane& error, float full);

@@ -5,6 +5,7 @@
 #include "pipeline/grader/trace_analysis.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -26,28 +27,34 @@ double length(const std::vector<double>& v) {
 
 std::vector<double> parseGlslValue(const std::string& value) {
   std::vector<double> out;
-  if (value == "true" || value == "false") return {value == "true" ? 1.0 : 0.0};
-  const char* p = value.c_str();
-  while (*p) {
-    if (std::isdigit(static_cast<unsigned char>(*p)) || ((*p == '-' || *p == '+' || *p == '.') && p[1] && (std::isdigit(static_cast<unsigned char>(p[1])) || p[1] == '.'))) {
-      char* end = nullptr;
-      double v = std::strtod(p, &end);
-      if (end == p) break;
+  size_t i = 0;
+  while (i < value.size()) {
+    unsigned char c = static_cast<unsigned char>(value[i]);
+    if (std::isalpha(c) || c == '_') {  // a type name (vec3), true/false, or nan/inf
+      size_t start = i;
+      while (i < value.size() && (std::isalnum(static_cast<unsigned char>(value[i])) || value[i] == '_')) ++i;
+      std::string word = value.substr(start, i - start);
+      if (word == "true" || word == "false") out.push_back(word == "true" ? 1.0 : 0.0);
+      if (word == "nan" || word == "NaN") out.push_back(NAN);
+      if (word == "inf" || word == "Inf") out.push_back(INFINITY);  // "-inf" is read whole by strtod
+      continue;
+    }
+    char* end = nullptr;
+    double v = std::strtod(value.c_str() + i, &end);
+    if (end != value.c_str() + i && (std::isdigit(c) || c == '-' || c == '+' || c == '.')) {
       out.push_back(v);
-      p = end;
-    } else if (std::strncmp(p, "nan", 3) == 0 || std::strncmp(p, "NaN", 3) == 0) {
-      out.push_back(NAN), p += 3;
+      i = size_t(end - value.c_str());
     } else {
-      ++p;
+      ++i;
     }
   }
   return out;
 }
 
 std::string guessCause(const std::vector<double>& e, const std::vector<double>& g) {
-  if (e.size() != g.size() || e.empty()) return "";
+  if (e.size() != g.size() || e.size() < 2) return "";  // the guesses are about vectors
   const double le = length(e), lg = length(g);
-  if (e.size() > 1 && std::fabs(le - 1.0) < 0.02 && std::fabs(lg - 1.0) > 0.02 && lg > 0) {
+  if (std::fabs(le - 1.0) < 0.02 && std::fabs(lg - 1.0) > 0.02 && lg > 0) {
     bool parallel = true;
     for (size_t i = 0; i < e.size(); ++i) parallel = parallel && near(g[i] / lg, e[i], 0.02);
     return parallel ? "not normalized?" : "not normalized, and pointing elsewhere?";
@@ -67,7 +74,7 @@ std::string guessCause(const std::vector<double>& e, const std::vector<double>& 
   std::sort(se.begin(), se.end()), std::sort(sg.begin(), sg.end());
   bool permuted = true;
   for (size_t i = 0; i < se.size(); ++i) permuted = permuted && near(se[i], sg[i], 1e-3);
-  return permuted && e.size() > 1 ? "components swapped?" : "";
+  return permuted ? "components swapped?" : "";
 }
 
 std::string describeFirstNan(const std::vector<TraceStep>& trace) {
