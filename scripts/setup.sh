@@ -11,6 +11,7 @@ packages=(
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
   piglit libegl-dev libgl-dev libgles-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri  # FindOpenGL makes OpenGL::EGL only with libopengl-dev
   valgrind  # bench/callgrind_interpreter.sh counts instructions with callgrind
+  nodejs chromium  # tests/browser: the grader's HTML report loaded in headless Chromium
 )
 
 missing=()
@@ -24,4 +25,18 @@ if [ ${#missing[@]} -gt 0 ]; then
   export DEBIAN_FRONTEND=noninteractive
   $SUDO apt-get update -q
   $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+# npm, unless the installed Node.js brings its own (a NodeSource nodejs does, and conflicts
+# with Debian's npm package).
+if ! command -v npm >/dev/null 2>&1; then
+  SUDO=""
+  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends npm
+fi
+
+# The npm packages the tests drive Chromium with, exactly as pinned by the lock file.
+browser_dir="$(dirname "$0")/../tests/browser"
+if [ ! -f "$browser_dir/node_modules/.package-lock.json" ] || ! cmp -s "$browser_dir/package-lock.json" "$browser_dir/node_modules/.package-lock.json.installed"; then
+  (cd "$browser_dir" && npm ci --no-audit --no-fund --loglevel=error && cp package-lock.json node_modules/.package-lock.json.installed)
 fi
