@@ -22,15 +22,41 @@ TestOutcome notRun(const TestSpec& t, const std::string& why) {
   return o;
 }
 
-TestOutcome runContained(const TestSpec& t, const SubmissionFiles& files, const ReferenceImages& refs, const GradeOptions& options) {
-  if (!options.sandbox) return runTest(t, files, refs);
-  SandboxOutcome s = runSandboxed({t.limits.seconds, t.limits.memoryMb}, [&] { return outcomeToWire(runTest(t, files, refs)); });
-  if (s.kind == SandboxOutcome::Kind::Finished) return outcomeFromWire(s.payload);
+// What a test that was stopped (or crashed the grader) scores.
+TestOutcome stoppedOutcome(const TestSpec& t, const SandboxOutcome& s) {
   TestOutcome o = notRun(t, "");
   o.status = TestStatus::Error;
   o.summary = "the test was stopped: it " + s.message;
   if (s.kind == SandboxOutcome::Kind::Crashed) o.summary = "the grader failed on this test (" + s.message + "); please tell the instructor";
   return o;
+}
+
+// Test `i` as the child runs it: skipped when a dependency did not pass (judged on the tests
+// run so far, which the child keeps in its own copy of `done`), else run.
+TestOutcome runOrSkip(const Assignment& a, size_t i, const SubmissionFiles& files, const ReferenceImages& refs,
+                      const std::vector<TestOutcome>& done) {
+  const TestSpec& t = a.tests[i];
+  if (std::optional<std::string> d = failedDependency(t, done)) return notRun(t, "needs '" + *d + "', which did not pass");
+  return runTest(t, files, refs);
+}
+
+// Every test, in sandboxed children: one child runs them in order until a test is stopped,
+// then the next child goes on after it.
+void runAllTests(const Assignment& a, const SubmissionFiles& files, const ReferenceImages& refs, const GradeOptions& options,
+                 std::vector<TestOutcome>& done) {
+  if (!options.sandbox) {
+    for (size_t i = 0; i < a.tests.size(); ++i) done.push_back(runOrSkip(a, i, files, refs, done));
+    return;
+  }
+  auto limits = [&](size_t i) { return SandboxLimits{a.tests[i].limits.seconds, a.tests[i].limits.memoryMb}; };
+  while (done.size() < a.tests.size()) {
+    auto work = [&](size_t i) {
+      done.push_back(runOrSkip(a, i, files, refs, done));  // the child's copy
+      return outcomeToWire(done.back());
+    };
+    for (const SandboxOutcome& s : runSandboxedSteps(done.size(), a.tests.size(), limits, work))
+      done.push_back(s.kind == SandboxOutcome::Kind::Finished ? outcomeFromWire(s.payload) : stoppedOutcome(a.tests[done.size()], s));
+  }
 }
 
 void addFormatErrors(SubmissionResult& r, const std::vector<std::string>& errors) {
@@ -53,14 +79,9 @@ SubmissionResult gradeSubmission(const Assignment& a, const ReferenceImages& ref
     totalUp(r);
     return r;
   }
-  for (const TestSpec& t : a.tests) {
-    if (std::optional<std::string> d = failedDependency(t, r.tests)) {
-      r.tests.push_back(notRun(t, "needs '" + *d + "', which did not pass"));
-      continue;
-    }
-    r.tests.push_back(runContained(t, files, refs, options));
-    if (!r.tests.back().formatErrors.empty()) r.gradable = false, addFormatErrors(r, r.tests.back().formatErrors);
-  }
+  runAllTests(a, files, refs, options, r.tests);
+  for (const TestOutcome& t : r.tests)
+    if (!t.formatErrors.empty()) r.gradable = false, addFormatErrors(r, t.formatErrors);
   totalUp(r);
   return r;
 }

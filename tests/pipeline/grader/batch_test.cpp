@@ -173,9 +173,9 @@ class LimitsTest : public BatchTest {
 
 TEST_F(LimitsTest, ASlowShaderIsStoppedAtTheWallTime) {
   std::string slow = "#version 330 core\nout vec4 c;\nvoid main() {\n  float x = 0.0;\n"
-                     "  for (int i = 0; i < 20000; ++i) x += sin(x + float(i));\n  c = vec4(x);\n}\n";
+                     "  for (int i = 0; i < 30000; ++i) x += sin(x + float(i));\n  c = vec4(x);\n}\n";
   auto start = std::chrono::steady_clock::now();
-  std::string text = gradeText(assignmentWith("seconds = 0.5", "[64, 64]", slow));
+  std::string text = gradeText(assignmentWith("seconds = 0.5", "[128, 128]", slow));
   EXPECT_NE(text.find("[ERROR] t  (0 / 1)"), std::string::npos) << text;
   EXPECT_NE(text.find("the test was stopped: it ran longer than the wall-time limit of 0.5 s"), std::string::npos) << text;
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));

@@ -49,5 +49,26 @@ TEST(Sandbox, ReportsExceptionsAndSignals) {
   EXPECT_NE(killed.message.find("signal"), std::string::npos);
 }
 
+// One child runs the steps in order; a step out of memory is reported and the next still
+// runs in the same child; a step out of time ends the child there.
+TEST(Sandbox, StepsShareAChildUntilOneIsStopped) {
+  auto limits = [](size_t i) { return SandboxLimits{i == 2 ? 0.3 : 5.0, 64}; };
+  auto work = [](size_t i) -> std::string {
+    if (i == 1) return std::to_string(std::vector<char>(size_t(512) << 20, 1)[7]);
+    if (i == 2)
+      for (;;) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    return std::to_string(::getpid());
+  };
+  std::vector<SandboxOutcome> o = runSandboxedSteps(0, 4, limits, work);
+  ASSERT_EQ(o.size(), 3u);
+  EXPECT_EQ(o[0].kind, SandboxOutcome::Kind::Finished);
+  EXPECT_EQ(o[1].kind, SandboxOutcome::Kind::OutOfMemory);
+  EXPECT_EQ(o[2].kind, SandboxOutcome::Kind::TimedOut);
+  std::vector<SandboxOutcome> rest = runSandboxedSteps(3, 4, limits, work);
+  ASSERT_EQ(rest.size(), 1u);
+  EXPECT_EQ(rest[0].kind, SandboxOutcome::Kind::Finished);
+  EXPECT_NE(rest[0].payload, o[0].payload);  // a new child
+}
+
 }  // namespace
 }  // namespace pipette::grader
