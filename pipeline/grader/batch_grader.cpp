@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "pipeline/grader/submission_grader.hpp"
+#include "pipeline/grader/text_format.hpp"
 
 namespace pipette::grader {
 namespace {
@@ -69,12 +70,6 @@ std::string csvField(const std::string& s) {
   std::string out = "\"";
   for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
-}
-
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
 }
 
 SubmissionResult readResult(const std::string& path) {
@@ -158,8 +153,8 @@ std::string scoresCsv(const std::vector<SubmissionResult>& unsorted) {
     for (const TestOutcome& t : results[0]->tests) csv += "," + csvField(t.name);
   csv += "\n";
   for (const SubmissionResult* r : results) {
-    csv += csvField(r->submission) + "," + number(r->score) + "," + number(r->maxScore) + "," + (r->gradable ? "yes" : "no");
-    for (const TestOutcome& t : r->tests) csv += "," + number(t.score);
+    csv += csvField(r->submission) + "," + formatNumber(r->score) + "," + formatNumber(r->maxScore) + "," + (r->gradable ? "yes" : "no");
+    for (const TestOutcome& t : r->tests) csv += "," + formatNumber(t.score);
     csv += "\n";
   }
   return csv;

@@ -7,34 +7,21 @@
 
 #include "pipeline/grader/image_budget.hpp"
 #include "pipeline/grader/output_formats.hpp"
+#include "pipeline/grader/text_format.hpp"
 
 namespace pipette::grader {
 namespace {
 
 using Json = nlohmann::ordered_json;
 
-std::string htmlEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 std::string testHtml(const TestOutcome& t, ImageBudget& budget) {
-  std::string html = "<pre>" + htmlEscape(feedbackText(t)) + "</pre>";
+  std::string html = "<pre>" + escapeHtml(feedbackText(t)) + "</pre>";
   if (t.status == TestStatus::Passed) return html;
   for (const LabeledImage& image : t.images) {
     std::optional<std::string> url = budget.take(image);
     if (!url) continue;
-    html += "<figure style=\"display:inline-block;margin:4px\"><img alt=\"" + htmlEscape(image.label) + "\" src=\"" + *url +
-            "\"><figcaption>" + htmlEscape(image.label) + "</figcaption></figure>";
+    html += "<figure style=\"display:inline-block;margin:4px\"><img alt=\"" + escapeHtml(image.label) + "\" src=\"" + *url +
+            "\"><figcaption>" + escapeHtml(image.label) + "</figcaption></figure>";
   }
   return html;
 }

@@ -5,29 +5,10 @@
 #include <cstdio>
 
 #include "pipeline/grader/data_url.hpp"
+#include "pipeline/grader/text_format.hpp"
 
 namespace pipette::grader {
 namespace {
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 const char* kStyle = R"(<style>
 body { font-family: system-ui, sans-serif; margin: 2em auto; max-width: 70em; color: #222; }
@@ -44,24 +25,24 @@ std::string summaryTable(const SubmissionResult& r, const OutputOptions& o) {
   std::string html = "<table><tr><th>test</th><th>status</th><th>points</th></tr>\n";
   for (size_t i = 0; i < r.tests.size(); ++i) {
     TestOutcome t = visibleOutcome(r.tests[i], o);
-    html += "<tr><td><a href=\"#test-" + std::to_string(i + 1) + "\">" + escape(t.name) + "</a></td><td class=\"" +
-            testStatusName(t.status) + "\">" + testStatusName(t.status) + "</td><td>" + number(t.score) + " / " +
-            number(t.maxScore) + "</td></tr>\n";
+    html += "<tr><td><a href=\"#test-" + std::to_string(i + 1) + "\">" + escapeHtml(t.name) + "</a></td><td class=\"" +
+            testStatusName(t.status) + "\">" + testStatusName(t.status) + "</td><td>" + formatNumber(t.score) + " / " +
+            formatNumber(t.maxScore) + "</td></tr>\n";
   }
   return html + "</table>\n";
 }
 
 std::string testSection(const TestOutcome& t, size_t index) {
-  std::string html = "<section id=\"test-" + std::to_string(index + 1) + "\"><h2>" + escape(t.name) + " <span class=\"" +
-                     testStatusName(t.status) + "\">" + testStatusName(t.status) + "</span> " + number(t.score) + " / " +
-                     number(t.maxScore) + "</h2>\n";
+  std::string html = "<section id=\"test-" + std::to_string(index + 1) + "\"><h2>" + escapeHtml(t.name) + " <span class=\"" +
+                     testStatusName(t.status) + "\">" + testStatusName(t.status) + "</span> " + formatNumber(t.score) + " / " +
+                     formatNumber(t.maxScore) + "</h2>\n";
   std::string text = feedbackText(t);
-  if (!text.empty()) html += "<pre>" + escape(text) + "</pre>\n";
+  if (!text.empty()) html += "<pre>" + escapeHtml(text) + "</pre>\n";
   if (!t.images.empty()) html += "<div class=\"images\">\n";
   for (const LabeledImage& image : t.images)
-    html += "<figure><img alt=\"" + escape(image.label) + "\" src=\"" + pngDataUrl(image.image) + "\" width=\"" +
+    html += "<figure><img alt=\"" + escapeHtml(image.label) + "\" src=\"" + pngDataUrl(image.image) + "\" width=\"" +
             std::to_string(image.image.width) + "\" height=\"" + std::to_string(image.image.height) + "\"><figcaption>" +
-            escape(image.label) + "</figcaption></figure>\n";
+            escapeHtml(image.label) + "</figcaption></figure>\n";
   if (!t.images.empty()) html += "</div>\n";
   return html + "</section>\n";
 }
@@ -69,13 +50,13 @@ std::string testSection(const TestOutcome& t, size_t index) {
 }  // namespace
 
 std::string htmlReport(const SubmissionResult& r, const OutputOptions& o) {
-  std::string title = escape(r.assignment + ": " + r.submission);
+  std::string title = escapeHtml(r.assignment + ": " + r.submission);
   std::string html = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + title + "</title>\n" + kStyle +
-                     "\n</head><body>\n<h1>" + title + "</h1>\n<p>Score: <b>" + number(r.score) + " / " + number(r.maxScore) +
+                     "\n</head><body>\n<h1>" + title + "</h1>\n<p>Score: <b>" + formatNumber(r.score) + " / " + formatNumber(r.maxScore) +
                      "</b></p>\n";
   if (!r.formatErrors.empty()) {
     html += "<h2 class=\"error\">Could not be graded as it is</h2>\n<pre>";
-    for (const std::string& e : r.formatErrors) html += escape(e) + "\n";
+    for (const std::string& e : r.formatErrors) html += escapeHtml(e) + "\n";
     html += "</pre>\n";
   }
   html += summaryTable(r, o);

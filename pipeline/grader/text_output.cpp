@@ -3,15 +3,10 @@
 #include <cstdio>
 
 #include "pipeline/grader/output_formats.hpp"
+#include "pipeline/grader/text_format.hpp"
 
 namespace pipette::grader {
 namespace {
-
-std::string points(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 const char* mark(TestStatus s) {
   switch (s) {
@@ -35,7 +30,7 @@ std::string indented(const std::string& text, const char* prefix) {
 }  // namespace
 
 std::string formatText(const SubmissionResult& r, const OutputOptions& o) {
-  std::string out = r.assignment + ": " + r.submission + ": " + points(r.score) + " / " + points(r.maxScore) + " points\n";
+  std::string out = r.assignment + ": " + r.submission + ": " + formatNumber(r.score) + " / " + formatNumber(r.maxScore) + " points\n";
   if (!r.formatErrors.empty()) {
     out += "\nThe submission could not be graded as it is:\n";
     for (const std::string& e : r.formatErrors) out += indented(e, "  ");
@@ -43,8 +38,8 @@ std::string formatText(const SubmissionResult& r, const OutputOptions& o) {
   for (const TestOutcome& full : r.tests) {
     TestOutcome t = visibleOutcome(full, o);
     char head[160];
-    std::snprintf(head, sizeof head, "\n[%s] %s  (%s / %s)\n", mark(t.status), t.name.c_str(), points(t.score).c_str(),
-                  points(t.maxScore).c_str());
+    std::snprintf(head, sizeof head, "\n[%s] %s  (%s / %s)\n", mark(t.status), t.name.c_str(), formatNumber(t.score).c_str(),
+                  formatNumber(t.maxScore).c_str());
     out += head;
     std::string text = feedbackText(t);
     if (!text.empty()) out += indented(text, "    ");

@@ -97,27 +97,29 @@ TEST_F(BatchTest, BadShardsAndMergesAreRefused) {
   EXPECT_EQ(grade(merge), 2);
 }
 
-TEST_F(BatchTest, GradescopeLayoutUnderARoot) {
-  fs::path r = root_ / "gs";
-  fs::create_directories(r / "autograder");
-  fs::copy(kAssignment / "submissions/wrong-half-vector", r / "autograder/submission", fs::copy_options::recursive);
+// Grades the sample `sample` in `layout` under a fresh root, with the submission where the
+// platform puts it (`submissionAt`), and returns the results file the platform reads.
+nlohmann::json gradeInLayout(const fs::path& root, PlatformLayout layout, const std::string& sample, const std::string& submissionAt,
+                             const std::string& resultsAt) {
+  fs::create_directories((root / submissionAt).parent_path());
+  fs::copy(kAssignment / "submissions" / sample, root / submissionAt, fs::copy_options::recursive);
   GradeCommandOptions o;
-  o.assignment = kAssignment.string(), o.layout = PlatformLayout::Gradescope, o.root = r.string();
-  ASSERT_EQ(grade(o), 0);
-  nlohmann::json j = nlohmann::json::parse(readFile(r / "autograder/results/results.json"));
+  o.assignment = kAssignment.string(), o.layout = layout, o.root = root.string();
+  EXPECT_EQ(runGradeCommand(o), 0);
+  return nlohmann::json::parse(readFile(root / resultsAt));
+}
+
+TEST_F(BatchTest, GradescopeLayoutUnderARoot) {
+  nlohmann::json j = gradeInLayout(root_ / "gs", PlatformLayout::Gradescope, "wrong-half-vector", "autograder/submission",
+                                   "autograder/results/results.json");
   EXPECT_EQ(test::checkGradescope(j), test::Problems{});
   EXPECT_NEAR(j["score"].get<double>(), 5.697, 1e-9);
   EXPECT_EQ(j["tests"].size(), 5u);
 }
 
 TEST_F(BatchTest, PrairieLearnLayoutMarksACompileErrorNotGradable) {
-  fs::path r = root_ / "pl";
-  fs::create_directories(r / "grade");
-  fs::copy(kAssignment / "submissions/does-not-compile", r / "grade/student", fs::copy_options::recursive);
-  GradeCommandOptions o;
-  o.assignment = kAssignment.string(), o.layout = PlatformLayout::PrairieLearn, o.root = r.string();
-  ASSERT_EQ(grade(o), 0);
-  nlohmann::json j = nlohmann::json::parse(readFile(r / "grade/results/results.json"));
+  nlohmann::json j = gradeInLayout(root_ / "pl", PlatformLayout::PrairieLearn, "does-not-compile", "grade/student",
+                                   "grade/results/results.json");
   EXPECT_EQ(test::checkPrairieLearn(j), test::Problems{});
   EXPECT_FALSE(j["gradable"].get<bool>());
   EXPECT_NE(j["format_errors"][0].get<std::string>().find("phong.frag:21:3: error:"), std::string::npos);
