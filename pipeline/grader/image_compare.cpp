@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "pipeline/grader/difference_hints.hpp"
 #include "pipeline/grader/flip_metric.hpp"
 #include "pipeline/grader/mismatch.hpp"
 #include "pipeline/grader/scoring.hpp"
@@ -76,6 +77,8 @@ ImageVerdict judgeImage(const Comparison& c, const Image& expected, const Image&
   v.explanation.region = findMismatch(tol.maxChannelDifference, c.tolerance);
   v.explanation.worstPixels = worstPixels(expected, actual, tol.maxChannelDifference);
   v.details = describe(v.explanation, c);
+  if (v.credit < 1.0)
+    for (const std::string& hint : differenceHints(expected, actual, tol.maxChannelDifference, c.tolerance)) v.details += hint + "\n";
   v.images.push_back({"expected", expected});
   v.images.push_back({"actual", actual});
   // Differences are small numbers: a quarter of the range already shows as white.

@@ -96,9 +96,22 @@ TEST_F(GradeSamples, AnEndlessLoopStopsAtItsLine) {
   EXPECT_EQ(test("loops-forever", "compiles").status, TestStatus::Passed);
 }
 
-TEST_F(GradeSamples, NanOnTheDarkSideFailsThePictures) {
+TEST_F(GradeSamples, NanOnTheDarkSideFailsThePicturesAndIsNamed) {
   EXPECT_EQ(test("writes-nan", "diffuse and ambient").status, TestStatus::Failed);
-  EXPECT_DOUBLE_EQ(test("writes-nan", "specular highlight").score, 0.0);
+  const TestOutcome& t = test("writes-nan", "specular highlight");
+  EXPECT_DOUBLE_EQ(t.score, 0.0);
+  EXPECT_NE(t.details.find("pixels are black in yours but not in the expected picture"), std::string::npos) << t.details;
+  EXPECT_NE(t.details.find("a NaN or a negative colour"), std::string::npos);
+  EXPECT_EQ(test("unnormalized-normal", "specular highlight").details.find("are black in yours"), std::string::npos);
+}
+
+TEST_F(GradeSamples, AMissingHighlightIsCalledOut) {
+  for (const char* s : {"unnormalized-normal", "wrong-half-vector"}) {
+    const std::string& d = test(s, "specular highlight").details;
+    EXPECT_NE(d.find("The expected highlight at ("), std::string::npos) << s << ": " << d;
+    EXPECT_NE(d.find("your picture is darker"), std::string::npos) << s;
+  }
+  EXPECT_EQ(test("right", "specular highlight").details, "");
 }
 
 TEST_F(GradeSamples, EveryFormatConformsToItsPlatformForEverySample) {
