@@ -2,6 +2,7 @@
 // a missing folder, a broken reference) are one message on stderr and exit status 2.
 #include "pipeline/grader/grade_command.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -46,6 +47,25 @@ void applyLayout(GradeCommandOptions& o) {
       o.format = "classroom";
       return;
   }
+}
+
+// An output may not replace an input or a source file: the assignment's own files, the
+// submission's, or anything ending like a shader, scene or assignment.
+void refuseInputAsOutput(const std::string& path, const GradeCommandOptions& o) {
+  if (path.empty() || path == "-") return;
+  std::error_code ec;
+  fs::path target = fs::weakly_canonical(path, ec);
+  for (const std::string& dir : {o.assignment, o.submission, o.submissionsDir}) {
+    if (dir.empty()) continue;
+    fs::path input = fs::weakly_canonical(fs::is_directory(dir, ec) ? dir : fs::path(dir).parent_path().string(), ec);
+    auto [end, _] = std::mismatch(input.begin(), input.end(), target.begin(), target.end());
+    if (end == input.end() && fs::exists(target, ec) && !fs::is_directory(target, ec))
+      throw UsageError(path + ": is one of the grader's inputs (in " + dir + "); write the results somewhere else");
+  }
+  std::string ext = fs::path(path).extension().string();
+  for (const char* source : {".vert", ".frag", ".glsl", ".toml", ".shader_test", ".obj"})
+    if (ext == source && fs::exists(path, ec))
+      throw UsageError(path + ": would replace a " + ext + " file with grading results; write them somewhere else");
 }
 
 void writeOutput(const std::string& path, const std::string& bytes) {
@@ -108,6 +128,8 @@ int gradeMany(const Assignment& a, const ReferenceImages& refs, const GradeComma
 
 int run(GradeCommandOptions o) {
   applyLayout(o);
+  if (o.submissionsDir.empty()) refuseInputAsOutput(o.out, o);
+  refuseInputAsOutput(o.report, o);
   if (!o.merge.empty()) {
     writeOutput(o.out, mergeBatches(o.merge));
     return 0;

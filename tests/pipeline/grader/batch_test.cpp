@@ -109,6 +109,20 @@ nlohmann::json gradeInLayout(const fs::path& root, PlatformLayout layout, const 
   return nlohmann::json::parse(readFile(root / resultsAt));
 }
 
+TEST_F(BatchTest, ResultsNeverReplaceAnInput) {
+  fs::path sub = root_ / "subs/right";
+  std::string before = readFile(sub / "phong.frag");
+  GradeCommandOptions o;
+  o.assignment = kAssignment.string(), o.submission = sub.string(), o.out = (sub / "phong.frag").string();
+  EXPECT_EQ(grade(o), 2);
+  o.out = (root_ / "fine.txt").string(), o.report = (sub / "phong.vert").string();
+  EXPECT_EQ(grade(o), 2);
+  EXPECT_EQ(readFile(sub / "phong.frag"), before);
+  o.report = (root_ / "report.html").string();
+  EXPECT_EQ(grade(o), 0);
+  EXPECT_TRUE(fs::exists(root_ / "report.html"));
+}
+
 TEST_F(BatchTest, GradescopeLayoutUnderARoot) {
   nlohmann::json j = gradeInLayout(root_ / "gs", PlatformLayout::Gradescope, "wrong-half-vector", "autograder/submission",
                                    "autograder/results/results.json");
