@@ -1,6 +1,7 @@
 // Running and judging one test.
 #include "pipeline/grader/test_runner.hpp"
 
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -80,39 +81,55 @@ void runSceneTest(const TestSpec& t, const SubmissionFiles& files, const Referen
   o.details += explanationText(o.explanation);
 }
 
+// "line 30: probe ..." with the line number of the instructor's file.
+std::string withOriginalLine(const std::string& message, const std::vector<int>& originalLine) {
+  int line = 0, consumed = 0;
+  if (std::sscanf(message.c_str(), "line %d:%n", &line, &consumed) != 1 || consumed == 0) return message;
+  if (line < 1 || size_t(line) > originalLine.size() || originalLine[size_t(line - 1)] == 0) return message;
+  return "line " + std::to_string(originalLine[size_t(line - 1)]) + ":" + message.substr(size_t(consumed));
+}
+
 void runShaderTestTest(const TestSpec& t, const SubmissionFiles& files, TestOutcome& o) {
   std::ifstream in(t.shaderTest, std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();
   shader_test::RunOptions options;
   options.instructionBudget = t.limits.instructions;
-  shader_test::TestResult r = shader_test::runShaderTestText(t.shaderTest, substituteShaderFiles(text.str(), files.contents), options);
+  SubstitutedShaderTest substituted = substituteShaderFiles(text.str(), files.contents);
+  shader_test::TestResult r = shader_test::runShaderTestText(t.shaderTest, substituted.text, options);
   applyCredit(o, r.status == shader_test::TestStatus::Pass ? 1.0 : 0.0);
   o.summary = std::string("piglit result: ") + shader_test::statusName(r.status);
-  for (const std::string& f : r.failures) o.details += f + "\n";
+  for (const std::string& f : r.failures) o.details += withOriginalLine(f, substituted.originalLine) + "\n";
   if (r.failures.empty() && !r.message.empty() && r.status != shader_test::TestStatus::Pass) o.details += r.message + "\n";
   if (r.status == shader_test::TestStatus::Error) o.status = TestStatus::Error, o.details += r.diagnostics;
 }
 
 }  // namespace
 
-std::string substituteShaderFiles(const std::string& text, const std::map<std::string, std::string>& files) {
+SubstitutedShaderTest substituteShaderFiles(const std::string& text, const std::map<std::string, std::string>& files) {
+  SubstitutedShaderTest out;
   std::istringstream in(text);
-  std::string line, out;
+  std::string line;
+  int number = 0;
+  auto emit = [&](const std::string& l, int original) { out.text += l + "\n", out.originalLine.push_back(original); };
   while (std::getline(in, line)) {
+    ++number;
     std::string stage = line == "[vertex shader file]" ? "vertex" : line == "[fragment shader file]" ? "fragment" : "";
     std::string name;
-    if (!stage.empty() && std::getline(in, name)) {
-      while (!name.empty() && (name.back() == '\r' || name.back() == ' ')) name.pop_back();
-      auto it = files.find(name);
-      if (it != files.end()) {
-        out += "[" + stage + " shader]\n" + it->second + (it->second.ends_with("\n") ? "" : "\n");
-        continue;
-      }
-      out += line + "\n" + name + "\n";
+    if (stage.empty() || !std::getline(in, name)) {
+      emit(line, number);
       continue;
     }
-    out += line + "\n";
+    ++number;
+    while (!name.empty() && (name.back() == '\r' || name.back() == ' ')) name.pop_back();
+    auto it = files.find(name);
+    if (it == files.end()) {
+      emit(line, number - 1), emit(name, number);
+      continue;
+    }
+    emit("[" + stage + " shader]", number - 1);
+    std::istringstream source(it->second);
+    for (std::string s; std::getline(source, s);) emit(s, 0);
   }
   return out;
 }

@@ -13,7 +13,12 @@ TestOutcome runTest(const TestSpec& test, const SubmissionFiles& files, const Re
 
 // A .shader_test's `[vertex shader file]` / `[fragment shader file]` sections (piglit's form:
 // the next line names the file) replaced by `[vertex shader]` / `[fragment shader]` with that
-// file's text from `files`.
-std::string substituteShaderFiles(const std::string& shaderTest, const std::map<std::string, std::string>& files);
+// file's text from `files`. `originalLine[i]` is the line of the instructor's file that line
+// i + 1 of the result came from (0 inside an inserted file), so messages keep its numbers.
+struct SubstitutedShaderTest {
+  std::string text;
+  std::vector<int> originalLine;
+};
+SubstitutedShaderTest substituteShaderFiles(const std::string& shaderTest, const std::map<std::string, std::string>& files);
 
 }  // namespace pipette::grader

@@ -10,6 +10,7 @@
 #include "pipeline/grader/output_formats.hpp"
 #include "pipeline/grader/reference_images.hpp"
 #include "pipeline/grader/submission_grader.hpp"
+#include "pipeline/grader/test_runner.hpp"
 #include "tests/pipeline/grader/platform_schema.hpp"
 
 namespace pipette::grader {
@@ -160,6 +161,36 @@ TEST_F(GradeSamples, StudentsSeeHiddenTestsPointsButNotTheirDetails) {
   EXPECT_EQ(formatText(r, {}).find("details hidden"), std::string::npos);
   nlohmann::json gs = toGradescope(r, student);
   EXPECT_EQ(gs["tests"][4]["visibility"], "after_due_date");  // Gradescope enforces it itself
+}
+
+}  // namespace
+}  // namespace pipette::grader
+
+namespace pipette::grader {
+namespace {
+
+// The fragment-only assignment: graded against its PNG with SSIM, and with a .shader_test
+// whose [fragment shader file] is the submission's; probe failures keep the instructor's
+// line numbers.
+TEST(GradeCircleGrid, ScoresAgainstTheReferencePngAndThePiglitProbes) {
+  const std::string dir = std::string(PIPETTE_SOURCE_DIR) + "/shaders/assignments/circle-grid";
+  Assignment a = loadAssignmentFile(dir);
+  ReferenceImages refs(a);
+  SubmissionResult right = gradeSubmission(a, refs, dir + "/submissions/right");
+  EXPECT_DOUBLE_EQ(right.score, 6.0);
+  SubmissionResult four = gradeSubmission(a, refs, dir + "/submissions/four-by-four");
+  EXPECT_DOUBLE_EQ(four.score, 1.0);
+  ASSERT_EQ(four.tests.size(), 3u);
+  EXPECT_EQ(four.tests[1].metric, "ssim");
+  EXPECT_LT(*four.tests[1].metricValue, 0.5);
+  EXPECT_NE(four.tests[2].details.find("line 16: probe at (125, 125)"), std::string::npos) << four.tests[2].details;
+}
+
+TEST(GradeCircleGrid, SubstitutedShaderTestsMapLinesBack) {
+  SubstitutedShaderTest s = substituteShaderFiles("[require]\n[fragment shader file]\nf.frag\n[test]\nprobe\n", {{"f.frag", "a\nb\nc\n"}});
+  EXPECT_EQ(s.text, "[require]\n[fragment shader]\na\nb\nc\n[test]\nprobe\n");
+  EXPECT_EQ(s.originalLine, (std::vector<int>{1, 2, 0, 0, 0, 4, 5}));
+  EXPECT_EQ(substituteShaderFiles("[vertex shader file]\nother.vert\n", {}).text, "[vertex shader file]\nother.vert\n");
 }
 
 }  // namespace
