@@ -1,7 +1,8 @@
 // What each scene test compares with, computed once per assignment and reused for every
 // submission: the reference solution rendered through the test's scene, or the reference
-// PNG. A reference that does not compile or render is the instructor's error, reported with
-// the reference's file and line.
+// PNG. A reference that does not compile or render, a scene file with a mistake, or a scene
+// that uses none of the submission's files is the instructor's error, reported with the file
+// and line before any submission is graded.
 #pragma once
 #include <map>
 #include <stdexcept>

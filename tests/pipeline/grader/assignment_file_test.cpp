@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "pipeline/grader/assignment_file.hpp"
+#include "pipeline/grader/reference_images.hpp"
 
 namespace pipette::grader {
 namespace {
@@ -97,6 +98,25 @@ TEST_F(AssignmentFileTest, SceneTestsWithoutAReferenceNeedSomethingToCompareWith
   std::string text = "[assignment]\nfiles = [\"a.frag\"]\n[[tests]]\nname = \"t\"\npoints = 1\nscene = \"scene.toml\"\n";
   EXPECT_NE(error(text).find("has nothing to compare with"), std::string::npos);
   EXPECT_EQ(error(text + "expected = \"expected.png\"\n"), "");
+}
+
+// Scene mistakes are the instructor's, found before any submission is graded.
+TEST_F(AssignmentFileTest, ScenesMustLoadAndUseTheSubmissionsFiles) {
+  std::ofstream(dir_ / "other.toml") << "[[objects]]\nvertex = \"x.vert\"\nfragment = \"x.frag\"\n";
+  std::ofstream(dir_ / "broken.toml") << "[[objects]]\nfragmnet = \"a.frag\"\n";
+  std::string text = "[assignment]\nfiles = [\"a.vert\", \"a.frag\"]\n[[tests]]\nname = \"t\"\npoints = 1\ncompile = \"";
+  auto referenceError = [&](const std::string& scene) -> std::string {
+    try {
+      ReferenceImages refs(parse(text + scene + "\"\n"));
+    } catch (const ReferenceError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(referenceError("other.toml").find("assignment.toml:3: test 't': its scene"), std::string::npos);
+  EXPECT_NE(referenceError("other.toml").find("uses none of the submission's files"), std::string::npos);
+  EXPECT_NE(referenceError("broken.toml").find("broken.toml:2:1: error: unknown key 'fragmnet'"), std::string::npos) << referenceError("broken.toml");
+  EXPECT_EQ(referenceError("scene.toml"), "");
 }
 
 }  // namespace
