@@ -18,7 +18,8 @@ const char* mark(TestStatus s) {
   return "";
 }
 
-std::string indented(const std::string& text, const char* prefix) {
+std::string indented(std::string text, const char* prefix) {
+  while (!text.empty() && text.back() == '\n') text.pop_back();
   std::string out = prefix;
   for (char c : text) {
     out += c;
@@ -41,7 +42,8 @@ std::string formatText(const SubmissionResult& r, const OutputOptions& o) {
     std::snprintf(head, sizeof head, "\n[%s] %s  (%s / %s)\n", mark(t.status), t.name.c_str(), formatNumber(t.score).c_str(),
                   formatNumber(t.maxScore).c_str());
     out += head;
-    std::string text = feedbackText(t);
+    // Compile errors are printed once, above, not again under every test that hit them.
+    std::string text = full.formatErrors.empty() ? feedbackText(t) : t.summary + " (the errors are above)";
     if (!text.empty()) out += indented(text, "    ");
   }
   return out;
