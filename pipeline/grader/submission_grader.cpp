@@ -69,8 +69,9 @@ void addFormatErrors(SubmissionResult& r, const std::vector<std::string>& errors
 SubmissionResult gradeSubmission(const Assignment& a, const ReferenceImages& refs, const std::string& dir, const GradeOptions& options) {
   SubmissionResult r;
   r.assignment = a.name.empty() ? std::filesystem::path(a.path).parent_path().filename().string() : a.name;
-  r.submission = std::filesystem::path(dir).lexically_normal().filename().string();
-  if (r.submission.empty()) r.submission = std::filesystem::path(dir).lexically_normal().parent_path().filename().string();
+  std::error_code ec;
+  r.submission = std::filesystem::weakly_canonical(dir, ec).filename().string();  // "." and "sub/" by their names
+  if (r.submission.empty()) r.submission = dir;
   SubmissionFiles files = readSubmissionFiles(a, dir);
   if (!files.complete()) {
     r.gradable = false;
