@@ -20,3 +20,4 @@ find_program(NODE_EXECUTABLE node REQUIRED)
 add_test(NAME grader_report_in_chromium
   COMMAND sh -c "${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/browser/check_html.mjs --require-images ${GRADER_REPORTS}/with-images/*.html && ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/browser/check_html.mjs ${GRADER_REPORTS}/others/*.html")
 set_tests_properties(grader_report_in_chromium PROPERTIES FIXTURES_REQUIRED grader_reports TIMEOUT 300)
+pipette_add_test(grader_explanation_test SOURCES explanation_test.cpp LIBS pipette_grader)
