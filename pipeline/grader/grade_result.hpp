@@ -51,6 +51,7 @@ struct Explanation {
   std::vector<PixelSample> worstPixels;  // two or three, worst first
   std::optional<PixelSample> tracedPixel;
   std::vector<TraceStep> trace;          // the student's shader at tracedPixel, when captured
+  uint64_t nonFinitePixels = 0;          // output pixels the shaders made NaN or infinite
   std::string firstNan;                  // "phong.frag:23: `spec` became NaN"
   std::string firstDifference;           // "`halfway` differs at phong.frag:23: expected ..., got ..."
   std::string traceUnavailable;          // why there is no trace, when there is none

@@ -4,7 +4,7 @@
 #include <algorithm>
 
 #include "pipeline/framebuffer.hpp"
-#include "pipeline/image_io.hpp"
+#include "pipeline/assets/image_io.hpp"
 
 namespace pipette::grader {
 

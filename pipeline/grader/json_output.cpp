@@ -27,6 +27,7 @@ Json explanationJson(const Explanation& e) {
       steps.push_back({{"file", s.file}, {"line", s.line}, {"variable", s.variable}, {"value", s.value}, {"nan", s.nan}});
     j["trace"] = steps;
   }
+  if (e.nonFinitePixels) j["nan_pixels"] = e.nonFinitePixels;
   if (!e.firstNan.empty()) j["first_nan"] = e.firstNan;
   if (!e.firstDifference.empty()) j["first_difference"] = e.firstDifference;
   if (!e.traceUnavailable.empty()) j["trace_unavailable"] = e.traceUnavailable;

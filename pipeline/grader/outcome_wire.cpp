@@ -24,7 +24,7 @@ Json explanationJson(const Explanation& e) {
   if (e.tracedPixel) j["traced"] = sampleJson(*e.tracedPixel);
   j["trace"] = Json::array();
   for (const TraceStep& s : e.trace) j["trace"].push_back({s.file, s.line, s.variable, s.value, s.nan});
-  j["nan"] = e.firstNan, j["diff"] = e.firstDifference, j["why"] = e.traceUnavailable;
+  j["nan"] = e.firstNan, j["diff"] = e.firstDifference, j["why"] = e.traceUnavailable, j["nonfinite"] = e.nonFinitePixels;
   return j;
 }
 
@@ -41,6 +41,7 @@ Explanation explanationFrom(const Json& j) {
     e.trace.push_back({s[0].get<std::string>(), s[1].get<int>(), s[2].get<std::string>(), s[3].get<std::string>(), s[4].get<bool>()});
   e.firstNan = j["nan"].get<std::string>(), e.firstDifference = j["diff"].get<std::string>();
   e.traceUnavailable = j["why"].get<std::string>();
+  e.nonFinitePixels = j["nonfinite"].get<uint64_t>();
   return e;
 }
 

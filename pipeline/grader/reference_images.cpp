@@ -5,8 +5,8 @@
 
 #include "pipeline/grader/scene_case.hpp"
 #include "pipeline/grader/submission_files.hpp"
-#include "pipeline/image_io.hpp"
-#include "pipeline/scene_file.hpp"
+#include "pipeline/assets/image_io.hpp"
+#include "pipeline/scene/scene_file.hpp"
 
 namespace pipette::grader {
 namespace {

@@ -1,11 +1,13 @@
 // Scenes with substituted shaders, compiled and drawn the way `pipette render` does.
 #include "pipeline/grader/scene_case.hpp"
 
+#include <cmath>
 #include <filesystem>
+#include <span>
 
 #include "frontend/diagnostic.hpp"
-#include "pipeline/scene_file.hpp"
-#include "pipeline/scene_renderer.hpp"
+#include "pipeline/scene/scene_file.hpp"
+#include "pipeline/scene/scene_renderer.hpp"
 
 namespace pipette::grader {
 namespace {
@@ -18,6 +20,14 @@ void substitute(pipeline::ShaderRef& ref, const std::map<std::string, std::strin
   ref.text = it->second;
 }
 
+pipeline::SceneRenderOptions gradingOptions(uint64_t instructionBudget) {
+  pipeline::SceneRenderOptions options;
+  options.threads = 1;  // the batch runs submissions side by side; a test is one thread
+  options.warnUnfed = false;
+  options.instructionBudget = instructionBudget;
+  return options;
+}
+
 }  // namespace
 
 pipeline::Scene sceneWithFiles(const std::string& scenePath, const std::map<std::string, std::string>& files) {
@@ -28,11 +38,7 @@ pipeline::Scene sceneWithFiles(const std::string& scenePath, const std::map<std:
 
 SceneRun runScene(const pipeline::Scene& scene, uint64_t instructionBudget, bool render) {
   SceneRun run;
-  pipeline::SceneRenderOptions options;
-  options.threads = 1;
-  options.warnUnfed = false;
-  (void)instructionBudget;  // TODO(grader): SceneRenderOptions gains the budget with the house move
-  pipeline::SceneRenderer renderer(scene, options);
+  pipeline::SceneRenderer renderer(scene, gradingOptions(instructionBudget));
   std::vector<frontend::Diagnostic> diagnostics;
   run.compiled = renderer.prepare(diagnostics);
   for (const frontend::Diagnostic& d : diagnostics) {
@@ -44,6 +50,26 @@ SceneRun runScene(const pipeline::Scene& scene, uint64_t instructionBudget, bool
   run.rendered = renderer.render(images, run.runtimeError);
   if (run.rendered) run.image = imageFromColorTarget(images.image->colorTarget(0));
   return run;
+}
+
+NonFinitePixels findNonFinitePixels(const pipeline::Scene& scene, uint64_t instructionBudget) {
+  pipeline::SceneRenderOptions options = gradingOptions(instructionBudget);
+  options.floatTarget = true;
+  pipeline::SceneRenderer renderer(scene, options);
+  std::vector<frontend::Diagnostic> diagnostics;
+  pipeline::SceneImages images;
+  std::string error;
+  NonFinitePixels found;
+  if (!renderer.prepare(diagnostics) || !renderer.render(images, error)) return found;
+  const pipeline::ColorTarget& target = images.image->colorTarget(0);
+  std::span<const float> floats = target.floats();  // bottom row first: GL's order
+  for (size_t i = 0; i < size_t(target.width()) * target.height(); ++i) {
+    bool finite = true;
+    for (int c = 0; c < 4; ++c) finite = finite && std::isfinite(floats[i * 4 + c]);
+    if (finite) continue;
+    if (found.count++ == 0) found.firstX = uint32_t(i % target.width()), found.firstY = uint32_t(i / target.width());
+  }
+  return found;
 }
 
 }  // namespace pipette::grader

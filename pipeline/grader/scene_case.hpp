@@ -8,7 +8,7 @@
 #include <string>
 
 #include "pipeline/grader/image.hpp"
-#include "pipeline/scene.hpp"
+#include "pipeline/scene/scene.hpp"
 
 namespace pipette::grader {
 
@@ -21,11 +21,19 @@ struct SceneRun {
   Image image;
 };
 
+// Pixels whose colour the shaders made NaN or infinite (an 8-bit target hides them: NaN
+// stores as 0), found by drawing the scene again into a float target.
+struct NonFinitePixels {
+  uint64_t count = 0;
+  uint32_t firstX = 0, firstY = 0;  // GL window coordinates, the first in GL's order
+};
+
 // Loads `scenePath` and puts `files` (name -> text) in place of the shaders they name.
 pipeline::Scene sceneWithFiles(const std::string& scenePath, const std::map<std::string, std::string>& files);
 
 // Compiles and links (and, with `render`, draws) the scene on one thread, each shader
 // invocation under `instructionBudget`.
 SceneRun runScene(const pipeline::Scene& scene, uint64_t instructionBudget, bool render);
+NonFinitePixels findNonFinitePixels(const pipeline::Scene& scene, uint64_t instructionBudget);
 
 }  // namespace pipette::grader

@@ -56,6 +56,16 @@ std::string explanationText(const Explanation& e) {
   return out;
 }
 
+// The picture-only guess about black pixels gives way to the count of NaN pixels, when there
+// are any: the same place, now known for certain.
+void replaceBlackPixelHint(std::string& details, const std::string& nanSentence) {
+  size_t at = details.find(" pixels are black in yours but not in the expected picture");
+  if (at == std::string::npos) return (void)(details += nanSentence + "\n");
+  size_t start = details.rfind('\n', at), end = details.find('\n', at);
+  start = start == std::string::npos ? 0 : start + 1;
+  details.replace(start, end == std::string::npos ? std::string::npos : end - start, nanSentence);
+}
+
 void runSceneTest(const TestSpec& t, const SubmissionFiles& files, const ReferenceImages& refs, TestOutcome& o) {
   pipeline::Scene scene = sceneWithFiles(t.scene, files.contents);
   SceneRun run = runScene(scene, t.limits.instructions, t.compare.metric != MetricKind::Compile);
@@ -77,7 +87,15 @@ void runSceneTest(const TestSpec& t, const SubmissionFiles& files, const Referen
   applyCredit(o, v.credit);
   o.metricValue = v.value, o.summary = v.summary, o.details = v.details, o.images = std::move(v.images);
   o.explanation = std::move(v.explanation);
-  if (o.status != TestStatus::Passed) explainWithTrace(scene, t, refs, o.explanation);
+  if (o.status == TestStatus::Passed) return;
+  if (NonFinitePixels n = findNonFinitePixels(scene, t.limits.instructions); n.count > 0) {
+    o.explanation.nonFinitePixels = n.count;
+    replaceBlackPixelHint(o.details, std::to_string(n.count) + " pixels of your output are NaN or infinite (the first at (" +
+                                         std::to_string(n.firstX) + ", " + std::to_string(n.firstY) +
+                                         "); an 8-bit image stores them as black): sqrt, pow, normalize or a division "
+                                         "of a value that can be negative or zero?");
+  }
+  explainWithTrace(scene, t, refs, o.explanation);
   o.details += explanationText(o.explanation);
 }
 

@@ -321,8 +321,10 @@ void drawObjectLabel(ColorTarget& target, const DrawState& state, const std::str
 bool SceneRenderer::render(SceneImages& out, std::string& error) {
   unsigned threads = options_.threads ? options_.threads : std::max(1u, std::thread::hardware_concurrency());
   Renderer renderer(threads);
+  if (options_.instructionBudget) renderer.setInstructionBudget(options_.instructionBudget);
   out = SceneImages{};
-  out.image.emplace(FramebufferDesc{scene_.width, scene_.height, {ColorFormat::Rgba8Unorm}, true});
+  ColorFormat format = options_.floatTarget ? ColorFormat::Rgba32Float : ColorFormat::Rgba8Unorm;
+  out.image.emplace(FramebufferDesc{scene_.width, scene_.height, {format}, true});
   Framebuffer& fb = *out.image;
   fb.clearColor(scene_.background);
   fb.clearDepth(1.0f);

@@ -27,6 +27,10 @@ struct SceneRenderOptions {
   bool overdraw = false;                 // count shaded fragments per pixel
   bool warnUnfed = true;                 // warn about declared uniforms nothing feeds
   std::vector<TextureSpec> textures;     // --texture and positional images: every object, last
+  uint64_t instructionBudget = 0;        // per shader invocation; 0: the renderer's default
+  // Render into a float colour target, so NaN and Inf the shaders write are kept (the grader
+  // counts them); the 8-bit picture is then the target converted as an RGBA8 store would.
+  bool floatTarget = false;
 };
 
 struct SceneImages {

@@ -93,7 +93,7 @@ TEST_F(GradeSamples, AnEndlessLoopStopsAtItsLine) {
   EXPECT_EQ(t.status, TestStatus::Failed);
   EXPECT_DOUBLE_EQ(t.score, 0.0);
   EXPECT_NE(t.details.find("phong.frag:23"), std::string::npos) << t.details;
-  EXPECT_NE(t.details.find("budget"), std::string::npos);
+  EXPECT_NE(t.details.find("budget of 200000 instructions"), std::string::npos);  // the assignment's [limits]
   EXPECT_EQ(test("loops-forever", "compiles").status, TestStatus::Passed);
 }
 
@@ -101,8 +101,11 @@ TEST_F(GradeSamples, NanOnTheDarkSideFailsThePicturesAndIsNamed) {
   EXPECT_EQ(test("writes-nan", "diffuse and ambient").status, TestStatus::Failed);
   const TestOutcome& t = test("writes-nan", "specular highlight");
   EXPECT_DOUBLE_EQ(t.score, 0.0);
-  EXPECT_NE(t.details.find("pixels are black in yours but not in the expected picture"), std::string::npos) << t.details;
-  EXPECT_NE(t.details.find("a NaN or a negative colour"), std::string::npos);
+  // The float render's count replaces the picture-only guess about black pixels.
+  EXPECT_EQ(t.details.find("pixels are black in yours"), std::string::npos) << t.details;
+  EXPECT_NE(t.details.find(" pixels of your output are NaN or infinite (the first at ("), std::string::npos) << t.details;
+  EXPECT_GT(t.explanation.nonFinitePixels, 100u);
+  EXPECT_EQ(test("wrong-half-vector", "specular highlight").explanation.nonFinitePixels, 0u);
   EXPECT_EQ(test("unnormalized-normal", "specular highlight").details.find("are black in yours"), std::string::npos);
 }
 
