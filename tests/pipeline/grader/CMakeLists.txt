@@ -21,3 +21,7 @@ add_test(NAME grader_report_in_chromium
   COMMAND sh -c "${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/browser/check_html.mjs --require-images ${GRADER_REPORTS}/with-images/*.html && ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/browser/check_html.mjs ${GRADER_REPORTS}/others/*.html")
 set_tests_properties(grader_report_in_chromium PROPERTIES FIXTURES_REQUIRED grader_reports TIMEOUT 300)
 pipette_add_test(grader_explanation_test SOURCES explanation_test.cpp LIBS pipette_grader)
+
+# The example's Gradescope scripts, as Gradescope runs them, under a scratch root.
+add_test(NAME grader_gradescope_script
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gradescope_script_test.sh $<TARGET_FILE:pipette> ${CMAKE_SOURCE_DIR})
