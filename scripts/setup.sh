@@ -17,11 +17,14 @@ packages=(
   # makes OpenGL::EGL only with libopengl-dev
   libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri
   valgrind  # bench/callgrind_interpreter.sh counts instructions with callgrind
+  nodejs chromium  # tests/browser: the grader's HTML report loaded in headless Chromium
 )
 
 # Folders (from the repository root) holding a package-lock.json; `npm ci` installs exactly
-# what each lock file pins. A folder listed here needs Debian's npm in `packages` above.
-npm_projects=()
+# what each lock file pins (npm itself is installed below when missing).
+npm_projects=(
+  tests/browser  # playwright-core drives Debian's chromium over the grader's HTML report
+)
 
 case "${1:-}" in
   --print-packages) printf '%s\n' "${packages[@]}"; exit 0 ;;
@@ -43,6 +46,14 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
+# npm, unless the installed Node.js brings its own (a NodeSource nodejs does, and conflicts
+# with Debian's npm package, so npm cannot simply be listed in `packages`).
+if [ ${#npm_projects[@]} -gt 0 ] && ! command -v npm >/dev/null 2>&1; then
+  SUDO=""
+  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends npm
+fi
+
 # npm ci deletes node_modules and reinstalls it, so it runs only when the lock file changed
 # since the last install (its checksum is kept beside the modules).
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -50,7 +61,7 @@ for project in "${npm_projects[@]}"; do
   lock_sum="$(sha256sum "$root/$project/package-lock.json" | cut -d' ' -f1)"
   stamp="$root/$project/node_modules/.installed-lock-sha256"
   if [ "$(cat "$stamp" 2>/dev/null)" != "$lock_sum" ]; then
-    (cd "$root/$project" && npm ci --no-audit --no-fund)
+    (cd "$root/$project" && npm ci --no-audit --no-fund --loglevel=error)
     mkdir -p "$(dirname "$stamp")" && echo "$lock_sum" > "$stamp"
   fi
 done
