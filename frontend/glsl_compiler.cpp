@@ -229,6 +229,7 @@ CompiledShader compileShader(const ShaderSource& source, const CompileOptions& o
   CompiledShader out;
   out.stage = source.stage;
   out.path = source.path;
+  out.sourceMap = source.sourceMap;
   runWithLargeStack([&] {
     try {
       compileInto(source, options, out);

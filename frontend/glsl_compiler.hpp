@@ -28,6 +28,7 @@ struct CompiledShader {
   std::vector<std::string> legacyNames;  // gl_ names (and functions) lowered for this shader
   int glslVersion = 0;                   // the version glslang compiled at (after any forcing)
   bool es = false;
+  SourceMap sourceMap;                   // the compiled text's lines -> the student's (ShaderSource)
 };
 
 // Thread-safe; runs glslang on a thread with a large stack. Never throws for bad input.

@@ -5,6 +5,8 @@
 #include <string>
 #include <string_view>
 
+#include "frontend/source_map.hpp"
+
 namespace pipette::frontend {
 
 enum class ShaderStage { Vertex, Fragment };
@@ -20,6 +22,9 @@ struct ShaderSource {
   // Pipette's own wrappers (Shadertoy code is WebGL 2, GLSL ES 3.00). Empty: GLSL 1.10, or
   // GLSL ES 1.00 when the text has a precision statement (version_directive.hpp).
   std::string versionWhenAbsent = {};
+  // When Pipette wrapped the student's text (a Shadertoy shader), how the lines of `text` map
+  // back to the student's file; empty (the identity) otherwise. Kept with the CompiledShader.
+  SourceMap sourceMap = {};
 
   bool generatedByPipette() const { return path.starts_with("<") && path.ends_with(">"); }
 };

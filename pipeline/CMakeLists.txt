@@ -7,5 +7,6 @@ target_link_libraries(pipette_pipeline PUBLIC pipette_interpreter pipette_fronte
 add_subdirectory(assets)
 add_subdirectory(shader_test)
 add_subdirectory(scene)
+add_subdirectory(debugger)
 add_subdirectory(grader)
 add_subdirectory(cli)

@@ -52,6 +52,7 @@ class alignas(interp::kCacheLine) FragmentStage {
   // raster state's shade model and two-sided colour, as the constructor sets them.
   void rebind(const VertexOutputLayout& vertexLayout, const frontend::LinkResult& link, const RasterState& raster);
   const interp::Module& module() const { return *module_; }
+  const std::shared_ptr<const interp::Module>& modulePointer() const { return module_; }
 
   // Loads every slot of `b` into the batch: varyings and built-ins at each lane. `records`
   // are the vertex records (stride floats each) the triangles' vertices index.

@@ -45,6 +45,7 @@ struct DrawContext {
   unsigned threads;
   uint64_t budget;
   std::vector<uint32_t>* overdraw;
+  DrawCapture* capture;  // a debug run's (draw_capture.hpp), usually null
 };
 struct SetupContext;
 struct TileClears;
@@ -61,6 +62,7 @@ void assembleAllPrimitives(const DrawContext& d, DrawResult& result);
 uint64_t setUpAndBin(const DrawContext& d);
 void transformVertices(const SetupContext& c, Renderer::Scratch& s, unsigned parts);
 void setUpPart(const SetupContext& c, std::span<const AssembledPrimitive> primitives, SetupChunk& chunk);
+void setUpPrimitive(const SetupContext& c, SetupChunk& chunk, const AssembledPrimitive& p);
 void setUpTriangle(const SetupContext& c, SetupChunk& chunk, std::array<uint32_t, 3> v, uint32_t provoking);
 uint64_t joinAndBin(const SetupContext& c, Renderer::Scratch& s, unsigned parts);
 // 4. Per tile: rasterization, early depth, the fragment stage, late depth, blending.
@@ -70,6 +72,8 @@ void shadeTiles(const FragmentContext& c, Renderer::Scratch& s, unsigned workers
 void shadeTile(const FragmentContext& c, TileWorker& w, uint32_t tile);
 bool shadeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger, const Quad* quads, uint32_t count);
 void mergeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger);
+bool noteCapturedFragments(const FragmentContext& c, TileWorker& w);
+void noteCapturedFates(const FragmentContext& c, TileWorker& w);
 void collectTileResults(const Renderer::Scratch& s, unsigned workers, DrawResult& result);
 
 }  // namespace
@@ -82,11 +86,14 @@ DrawResult Renderer::draw(const DrawCall& call, Framebuffer& framebuffer) {
     return result;
   }
   if (call.instanceCount == 0) return result;  // GL draws nothing
-  const DrawContext d{call, *call.program, framebuffer, *scratch_, threads_, budget_, overdraw_};
+  const DrawContext d{call, *call.program, framebuffer, *scratch_, threads_, budget_, overdraw_, capture_};
   // 1. Vertex fetch and the vertex stage: every vertex the draw uses, shaded once per instance
   //    into a record (clip position, clip distances, varyings); then what GL does to a vertex
   //    after its shader (clip distances from gl_ClipVertex, the legacy colour clamp).
-  if (!shadeVertices(d, result)) return result;
+  if (!shadeVertices(d, result)) {
+    if (capture_) capture_->endDraw();
+    return result;
+  }
   // 2. Primitive assembly: the topology makes points, lines and triangles of the vertices.
   assembleAllPrimitives(d, result);
   // 3. Clipping (in clip space, every varying with it), the perspective divide and the
@@ -97,6 +104,7 @@ DrawResult Renderer::draw(const DrawCall& call, Framebuffer& framebuffer) {
   // 4. Tile by tile: rasterization into 2x2 quads, early depth, the fragment stage, late depth
   //    and blending (the output merger).
   shadeFragments(d, result);
+  if (capture_) capture_->endDraw();
   return result;
 }
 
@@ -127,6 +135,11 @@ struct alignas(64) TileWorker {
   std::array<const uint32_t*, kMaxColorTargets> plainOutputs{};
   // Per batch: the quads being shaded, and each plain target's pixels packed from them.
   QuadBatch batch;
+  // A debug run: per slot of the batch, the index of the captured pixel's fragment it holds
+  // (-1: none), and that fragment's lane in the quad.
+  std::array<int32_t, interp::kQuadsPerBatch> captured{};
+  std::array<uint8_t, interp::kQuadsPerBatch> capturedLane{};
+  std::array<uint8_t, interp::kQuadsPerBatch> merged{};  // the lanes that passed depth and discard
   alignas(64) std::array<std::array<uint32_t, interp::kLanes>, kMaxColorTargets> packed{};
 };
 
@@ -234,7 +247,7 @@ interp::RunResult runVertexStages(const DrawContext& d) {
   runChunks(s.pool.get(), vertexCount, parts, interp::kLanes, [&](unsigned k, size_t begin, size_t end) {
     interp::FlushDenormals flush;  // once for the part's batches, not per batch
     s.vertexResults[k] = s.vertexStages[k]->shadeRange(s.attributes, vertexCount, instances, uint32_t(begin),
-                                                       uint32_t(end), s.records.data());
+                                                       uint32_t(end), s.records.data(), d.capture);
   });
   for (const interp::RunResult& r : s.vertexResults)
     if (!r.ok) return r;
@@ -270,6 +283,7 @@ struct SetupContext {
   const DrawCall& call;
   const VertexOutputLayout& layout;
   ScissorRect scissor;
+  const AssembledPrimitive* firstPrimitive;  // the draw's primitives: a triangle's primitive id is its offset
   const std::vector<float>& records;  // the vertex stage's records (clipped vertices not yet among them)
   uint32_t shaded;                    // how many records that is
   // Per record, computed once by transformVertices: its window position and its clipper
@@ -295,7 +309,7 @@ uint64_t setUpAndBin(const DrawContext& d) {
     s.rasterizer.emplace(fb.width(), fb.height());
   NoPerspectiveClipping noPerspective(s.layout, d.program.vertexShader.reflection);
   noPerspective.premultiply(s.records, s.recordCount);
-  SetupContext c{d.call, s.layout, makeScissor(fb.width(), fb.height(), d.call.state.viewport), s.records,
+  SetupContext c{d.call, s.layout, makeScissor(fb.width(), fb.height(), d.call.state.viewport), s.primitives.data(), s.records,
                  s.recordCount};
   const unsigned parts = chunkCount(d.threads, s.primitives.size(), kMinimumPart);
   const unsigned vertexParts = chunkCount(d.threads, c.shaded, kMinimumPart);
@@ -340,52 +354,63 @@ const float* recordOf(const SetupContext& c, const SetupChunk& chunk, uint32_t v
                       : chunk.extraRecords.data() + size_t(v - c.shaded) * stride;
 }
 
-// Clipping and set-up of one part's primitives. Clipped polygons append their new vertices
-// to the chunk's records and are fanned from their first vertex; flat varyings keep the
-// original provoking vertex. Lines and points are set up as pairs of triangles.
-void setUpPart(const SetupContext& c, std::span<const AssembledPrimitive> primitives, SetupChunk& chunk) {
+// Appends the clipped polygon's new vertices to the chunk's records; returns the first's index.
+uint32_t appendPolygon(const SetupContext& c, SetupChunk& chunk) {
   const uint32_t stride = c.layout.clip.stride();
+  uint32_t base = c.shaded + static_cast<uint32_t>(chunk.extraRecords.size() / stride);
+  chunk.extraRecords.insert(chunk.extraRecords.end(), chunk.polygon.data.begin(),
+                            chunk.polygon.data.begin() + size_t(chunk.polygon.count) * stride);
+  return base;
+}
+
+// Clipping and set-up of one part's primitives. Every triangle a primitive becomes (clipped
+// pieces, a line's or a point's two halves) carries the primitive's id, for the debugger.
+void setUpPart(const SetupContext& c, std::span<const AssembledPrimitive> primitives, SetupChunk& chunk) {
+  chunk.triangles.clear();
+  chunk.extraRecords.clear();
+  for (const AssembledPrimitive& p : primitives) {
+    const size_t first = chunk.triangles.size();
+    setUpPrimitive(c, chunk, p);
+    const uint32_t id = uint32_t(&p - c.firstPrimitive);
+    for (size_t i = first; i < chunk.triangles.size(); ++i) chunk.triangles[i].primitive = id;
+  }
+}
+
+// Clipping and set-up of one primitive. Clipped polygons append their new vertices to the
+// chunk's records and are fanned from their first vertex; flat varyings keep the original
+// provoking vertex. Lines and points are set up as pairs of triangles.
+void setUpPrimitive(const SetupContext& c, SetupChunk& chunk, const AssembledPrimitive& p) {
   const RasterState& raster = c.call.state.raster;
   Clipper& clipper = *chunk.clipper;  // reset by setUpAndBin
   auto record = [&](uint32_t v) { return recordOf(c, chunk, v); };
   auto window = [&](uint32_t v) { return toWindow(record(v), c.call.state.viewport, c.call.state.depthRange); };
-  auto appendPolygon = [&]() {
-    uint32_t base = c.shaded + static_cast<uint32_t>(chunk.extraRecords.size() / stride);
-    chunk.extraRecords.insert(chunk.extraRecords.end(), chunk.polygon.data.begin(),
-                              chunk.polygon.data.begin() + size_t(chunk.polygon.count) * stride);
-    return base;
-  };
-  chunk.triangles.clear();
-  chunk.extraRecords.clear();
-  for (const AssembledPrimitive& p : primitives) {
-    if (p.vertexCount == 3) {
-      ClipOutcome o = clipper.clipTriangle(record(p.vertex[0]), record(p.vertex[1]), record(p.vertex[2]),
-                                           c.outcodes[p.vertex[0]], c.outcodes[p.vertex[1]], c.outcodes[p.vertex[2]],
-                                           chunk.polygon);
-      if (o == ClipOutcome::Inside) setUpTriangle(c, chunk, p.vertex, p.provoking);
-      if (o != ClipOutcome::Clipped) continue;
-      uint32_t base = appendPolygon();
-      for (uint32_t i = 1; i + 1 < chunk.polygon.count; ++i)
-        setUpTriangle(c, chunk, {base, base + i, base + i + 1}, p.provoking);
-    } else if (p.vertexCount == 2) {
-      std::array<uint32_t, 2> v = {p.vertex[0], p.vertex[1]};
-      ClipOutcome o = clipper.clipLine(record(v[0]), record(v[1]), chunk.polygon);
-      if (o == ClipOutcome::Culled) continue;
-      if (o == ClipOutcome::Clipped) {
-        uint32_t base = appendPolygon();
-        v = {base, base + 1};
-      }
-      std::array<SetupTriangle, 2> halves;
-      uint32_t n = setupLine(window(v[0]), window(v[1]), raster.lineWidth, v[0], v[1], p.provoking, c.scissor, halves);
-      chunk.triangles.insert(chunk.triangles.end(), halves.begin(), halves.begin() + n);
-    } else {
-      if (!clipper.isPointVisible(record(p.vertex[0]))) continue;
-      float size = raster.pointSize;
-      if (raster.programPointSize && c.layout.pointSizeOffset >= 0) size = record(p.vertex[0])[c.layout.pointSizeOffset];
-      std::array<SetupTriangle, 2> halves;
-      uint32_t n = setupPoint(window(p.vertex[0]), std::max(size, 1.0f), p.vertex[0], c.scissor, halves);
-      chunk.triangles.insert(chunk.triangles.end(), halves.begin(), halves.begin() + n);
+  if (p.vertexCount == 3) {
+    ClipOutcome o = clipper.clipTriangle(record(p.vertex[0]), record(p.vertex[1]), record(p.vertex[2]),
+                                         c.outcodes[p.vertex[0]], c.outcodes[p.vertex[1]], c.outcodes[p.vertex[2]],
+                                         chunk.polygon);
+    if (o == ClipOutcome::Inside) setUpTriangle(c, chunk, p.vertex, p.provoking);
+    if (o != ClipOutcome::Clipped) return;
+    uint32_t base = appendPolygon(c, chunk);
+    for (uint32_t i = 1; i + 1 < chunk.polygon.count; ++i)
+      setUpTriangle(c, chunk, {base, base + i, base + i + 1}, p.provoking);
+  } else if (p.vertexCount == 2) {
+    std::array<uint32_t, 2> v = {p.vertex[0], p.vertex[1]};
+    ClipOutcome o = clipper.clipLine(record(v[0]), record(v[1]), chunk.polygon);
+    if (o == ClipOutcome::Culled) return;
+    if (o == ClipOutcome::Clipped) {
+      uint32_t base = appendPolygon(c, chunk);
+      v = {base, base + 1};
     }
+    std::array<SetupTriangle, 2> halves;
+    uint32_t n = setupLine(window(v[0]), window(v[1]), raster.lineWidth, v[0], v[1], p.provoking, c.scissor, halves);
+    chunk.triangles.insert(chunk.triangles.end(), halves.begin(), halves.begin() + n);
+  } else {
+    if (!clipper.isPointVisible(record(p.vertex[0]))) return;
+    float size = raster.pointSize;
+    if (raster.programPointSize && c.layout.pointSizeOffset >= 0) size = record(p.vertex[0])[c.layout.pointSizeOffset];
+    std::array<SetupTriangle, 2> halves;
+    uint32_t n = setupPoint(window(p.vertex[0]), std::max(size, 1.0f), p.vertex[0], c.scissor, halves);
+    chunk.triangles.insert(chunk.triangles.end(), halves.begin(), halves.begin() + n);
   }
 }
 
@@ -461,6 +486,7 @@ struct FragmentContext {
   bool earlyDepth;
   std::vector<uint32_t>* overdraw;
   const TileClears& clears;
+  DrawCapture* pixelCapture;  // a debug run's fragment capture, usually null
 };
 
 // Rasterization and the fragment stage, tile by tile, on up to `threads` workers; adds the
@@ -472,9 +498,12 @@ void shadeFragments(const DrawContext& d, DrawResult& result) {
   TileClears clears;
   clears.take(d.framebuffer);
   // Early depth when the shader cannot change the outcome: it writes no depth, discards nothing.
-  const bool earlyDepth = d.call.state.depth.testEnable && !fs.writesFragDepth && !fs.usesDiscard;
+  // A fragment capture tests depth late, so depth-failed fragments are shaded (and can be
+  // debugged) too: the same pixels, as early depth is only used where it cannot change them.
+  DrawCapture* pixelCapture = d.capture && d.capture->stage() == DrawCapture::Stage::Fragment ? d.capture : nullptr;
+  const bool earlyDepth = d.call.state.depth.testEnable && !fs.writesFragDepth && !fs.usesDiscard && !pixelCapture;
   const FragmentContext c{d.call, rasterizer, s.records, s.layout.clip.stride(), d.framebuffer, earlyDepth,
-                          d.overdraw, clears};
+                          d.overdraw, clears, pixelCapture};
   const unsigned workers = std::min<unsigned>(d.threads, std::max(1u, rasterizer.tileCount()));
   prepareTileWorkers(d, workers);
   shadeTiles(c, s, workers);
@@ -577,13 +606,70 @@ bool shadeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger, c
   }
   if (!b.slots) return true;
   stage.load(b, c.records.data(), c.stride);
+  const bool hooked = c.pixelCapture && noteCapturedFragments(c, w);
   interp::RunResult r = stage.run(b);
+  if (hooked) {
+    stage.batch().setDebugHook(nullptr);
+    c.pixelCapture->detach(r);
+  }
   if (!r.ok) {
     w.error = describeFailure(stage.module(), r, "fragment");
     return false;
   }
   mergeQuads(c, w, merger);
+  if (c.pixelCapture) noteCapturedFates(c, w);
   return true;
+}
+
+// A debug run: the batch's fragments at the captured pixel join the capture's list in draw
+// order; the one to debug gets the recorder as the batch's hook (true then).
+bool noteCapturedFragments(const FragmentContext& c, TileWorker& w) {
+  DrawCapture& capture = *c.pixelCapture;
+  const QuadBatch& b = w.batch;
+  bool hooked = false;
+  for (uint32_t s = 0; s < b.slots; ++s) {
+    w.captured[s] = -1;
+    const Quad& q = *b.quad[s];
+    std::optional<uint32_t> lane = capture.laneOfPixel(q.x, q.y, b.coverage[s]);
+    if (!lane) continue;
+    PixelFragment f;
+    f.draw = capture.currentDraw();
+    f.primitive = q.triangle->primitive;
+    f.depth = b.z[s * kQuadLanes + *lane];
+    QuadBarycentrics bary;
+    evaluateQuad(*q.triangle, q.x, q.y, bary);
+    alignas(16) float oneOverW[kQuadLanes];
+    storeF32x4(oneOverW, bary.oneOverW);
+    f.oneOverW = oneOverW[*lane];
+    f.frontFacing = q.triangle->frontFacing;
+    const uint32_t index = capture.addFragment(f);
+    w.captured[s] = int32_t(index);
+    w.capturedLane[s] = uint8_t(*lane);
+    if (capture.wantsHook(index)) {
+      w.stage->batch().setDebugHook(capture.attach(w.stage->modulePointer(), s * kQuadLanes + *lane));
+      hooked = true;
+    }
+  }
+  return hooked;
+}
+
+// After the merge: what became of each captured fragment, its colour, and the target's pixel.
+void noteCapturedFates(const FragmentContext& c, TileWorker& w) {
+  const FragmentStage& stage = *w.stage;
+  const QuadBatch& b = w.batch;
+  for (uint32_t s = 0; s < b.slots; ++s) {
+    if (w.captured[s] < 0) continue;
+    PixelFragment& f = c.pixelCapture->fragmentAt(uint32_t(w.captured[s]));
+    const uint32_t lane = s * kQuadLanes + w.capturedLane[s];
+    if (stage.writesDepth()) f.depth = stage.depth(lane);
+    if (stage.hasColorOutput(0)) f.shaded = stage.color(0, lane);
+    if (stage.discarded(lane)) f.fate = FragmentFate::Discarded;
+    else if (!((w.merged[s] >> w.capturedLane[s]) & 1u)) f.fate = FragmentFate::DepthFailed;
+    else f.fate = FragmentFate::Written;
+    if (c.framebuffer.colorTargetCount() > 0)
+      f.after = c.framebuffer.colorTarget(0).loadPixel(c.pixelCapture->x(), c.pixelCapture->y());
+    w.captured[s] = -1;
+  }
 }
 
 // The output merger on the batch just shaded, quad by quad in submission order: the counts,
@@ -605,6 +691,7 @@ void mergeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger) {
         if ((coverage >> l) & 1u) ++(*c.overdraw)[size_t(quadLaneY(q.y, l)) * c.framebuffer.width() + quadLaneX(q.x, l)];
     uint32_t live = coverage & ~(discarded >> (s * kQuadLanes)) & 0xFu;
     if (!c.earlyDepth) live = merger.testDepthQuad(q.x, q.y, stage.writesDepth() ? stage.depthQuad(s) : b.depth(s), live);
+    if (c.pixelCapture) w.merged[s] = uint8_t(live);
     if (!live) continue;
     w.stats.fragmentsWritten += uint32_t(std::popcount(live));
     for (uint32_t target = 0; target < targets; ++target) {

@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "interpreter/image_interface.hpp"
+#include "pipeline/draw_capture.hpp"
 #include "pipeline/framebuffer.hpp"
 #include "pipeline/program.hpp"
 #include "pipeline/state.hpp"
@@ -71,6 +72,12 @@ class Renderer {
   void setInstructionBudget(uint64_t perInvocation) { budget_ = perInvocation; }
   // Teaching view: when set (width*height counters), every shaded fragment adds one.
   void setOverdrawCounters(std::vector<uint32_t>* counters) { overdraw_ = counters; }
+  // Debug runs (draw_capture.hpp): every following draw reports the fragments at the
+  // capture's pixel and records the chosen invocation; null (the default) for none. With a
+  // fragment capture, depth is tested after shading (the same pixels: early depth is only
+  // used where the shader cannot change the outcome), so depth-failed fragments are shaded
+  // and can be debugged too.
+  void setCapture(DrawCapture* capture) { capture_ = capture; }
 
   DrawResult draw(const DrawCall& call, Framebuffer& framebuffer);
 
@@ -80,6 +87,7 @@ class Renderer {
   unsigned threads_;
   uint64_t budget_ = 1'000'000;
   std::vector<uint32_t>* overdraw_ = nullptr;
+  DrawCapture* capture_ = nullptr;
   std::unique_ptr<Scratch> scratch_;  // per-draw arrays, reused across draws
 };
 

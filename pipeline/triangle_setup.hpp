@@ -61,6 +61,7 @@ struct SetupTriangle {
   std::array<float, 3> vertexOneOverW{};
   std::array<uint32_t, 3> vertex{};        // where each corner's varyings are (caller's indices)
   uint32_t provokingVertex = 0;            // whose values `flat` varyings take
+  uint32_t primitive = 0;                  // the draw's primitive it comes from (assembly order)
   bool frontFacing = true;                 // gl_FrontFacing (always true for points and lines)
   PrimitiveKind kind = PrimitiveKind::Triangle;
   float pointX = 0, pointY = 0, pointSize = 0;  // points: centre and size, for gl_PointCoord

@@ -91,16 +91,27 @@ interp::RunResult VertexStage::run(const std::vector<VertexAttribute>& attribute
 }
 
 interp::RunResult VertexStage::shadeRange(const std::vector<VertexAttribute>& attributes, uint32_t vertexCount,
-                                          uint32_t instanceCount, uint32_t begin, uint32_t end, float* records) {
+                                          uint32_t instanceCount, uint32_t begin, uint32_t end, float* records,
+                                          DrawCapture* capture) {
   using interp::kLanes;
   for (uint32_t instance = 0; instance < instanceCount; ++instance)
     for (uint32_t first = begin; first < end; first += uint32_t(kLanes)) {
       uint32_t count = std::min(uint32_t(kLanes), end - first);
       fillInputs(attributes, first, count, instance);
       interp::LaneMask lanes = count == kLanes ? interp::kAllLanes : (1u << count) - 1u;
+      const bool hooked = capture && instance == 0 && capture->wantsVertex(first, count);
+      if (hooked) batch_.setDebugHook(capture->attach(module_, capture->vertexIndex() - first));
       interp::RunResult r = batch_.run(lanes);
+      if (hooked) {
+        batch_.setDebugHook(nullptr);
+        capture->detach(r);
+      }
       if (!r.ok) return r;
       readOutputs(first, count, size_t(instance) * vertexCount, records);
+      if (hooked) {
+        const float* record = records + (size_t(instance) * vertexCount + capture->vertexIndex()) * layout_.clip.stride();
+        capture->setVertexPosition(glm::vec4(record[0], record[1], record[2], record[3]));
+      }
     }
   return {};
 }

@@ -11,6 +11,7 @@
 #include "interpreter/batch.hpp"
 #include "interpreter/module.hpp"
 #include "pipeline/clipper.hpp"
+#include "pipeline/draw_capture.hpp"
 #include "pipeline/vertex_fetch.hpp"
 
 namespace pipette::pipeline {
@@ -49,9 +50,11 @@ class alignas(interp::kCacheLine) VertexStage {  // one per worker thread: see F
                         std::vector<float>& records, uint32_t instanceCount = 1);
   // The part of run() for vertices begin .. end-1 of every instance, into `records` already
   // sized (and zeroed) for all of them: disjoint ranges can be shaded on separate threads,
-  // each by its own VertexStage.
+  // each by its own VertexStage. A vertex capture (a debug run) records its vertex of
+  // instance 0 when that vertex is in the range.
   interp::RunResult shadeRange(const std::vector<VertexAttribute>& attributes, uint32_t vertexCount,
-                               uint32_t instanceCount, uint32_t begin, uint32_t end, float* records);
+                               uint32_t instanceCount, uint32_t begin, uint32_t end, float* records,
+                               DrawCapture* capture = nullptr);
 
  private:
   void fillInputs(const std::vector<VertexAttribute>& attributes, uint32_t first, uint32_t count, uint32_t instance);

@@ -101,6 +101,11 @@ WrappedFragmentShader wrapFragmentShader(const fe::ShaderSource& source) {
     text += lines[i] + "\n";
   }
   if (after >= int(lines.size())) text += prelude(code) + "\n";
+  // The student's lines before the prelude keep their numbers, the ones after move down one;
+  // pipette's main() after them maps to no student line.
+  const uint32_t before = uint32_t(std::min(after, int(lines.size())));
+  if (before > 0) w.source.sourceMap.addSegment(1, before, 1);
+  if (uint32_t(lines.size()) > before) w.source.sourceMap.addSegment(before + 2, uint32_t(lines.size()) - before, before + 1);
   // Shadertoy shows the image opaque whatever alpha mainImage leaves, and a mainImage that
   // writes only .rgb leaves alpha undefined: start from opaque black and force alpha to 1.
   text += "void main() { vec4 pipette_color = vec4(0.0, 0.0, 0.0, 1.0); mainImage(pipette_color, gl_FragCoord.xy); "
@@ -119,15 +124,15 @@ void mapDiagnosticsToStudent(const WrappedFragmentShader& w, std::vector<fe::Dia
     mainImageLine = 1 + int(std::count(code.begin(), code.begin() + m.position(0), '\n'));
   for (fe::Diagnostic& d : diagnostics) {
     if (d.line <= 0 || d.file != w.source.path) continue;
-    if (d.line < w.preludeLine) continue;
-    if (d.line == w.preludeLine || d.line > w.studentLines + 1) {
+    const uint32_t student = w.source.sourceMap.toStudent(uint32_t(d.line));
+    if (student == 0) {
       // In pipette's wrapper: the student's mainImage does not have Shadertoy's signature, or
       // the student declared one of the i* names as something else.
       d.message += " (in the Shadertoy wrapper pipette adds, which declares iResolution, iTime, iTimeDelta, "
                    "iFrameRate, iFrame, iMouse, iDate, iSampleRate and calls mainImage(out vec4, in vec2))";
       d.line = mainImageLine, d.column = 0;
     } else {
-      d.line -= 1;
+      d.line = int(student);
     }
     d.sourceLineText = d.line >= 1 && d.line <= int(lines.size()) ? lines[d.line - 1] : "";
   }

@@ -105,8 +105,9 @@ std::string mapRuntimeError(const std::string& error, const WrappedFragmentShade
   if (!error.starts_with(prefix)) return error;
   size_t end = error.find(':', prefix.size());
   int line = std::atoi(error.c_str() + prefix.size());
-  if (line <= w.preludeLine || end == std::string::npos) return error;
-  return prefix + std::to_string(line - 1) + error.substr(end);
+  const uint32_t student = line > 0 ? w.source.sourceMap.toStudent(uint32_t(line)) : 0;
+  if (student == 0 || end == std::string::npos) return error;
+  return prefix + std::to_string(student) + error.substr(end);
 }
 
 }  // namespace
@@ -127,6 +128,8 @@ Mesh makeSceneMesh(const MeshSpec& spec) {
 SceneRenderer::SceneRenderer(Scene scene, SceneRenderOptions options)
     : scene_(std::move(scene)), options_(std::move(options)) {}
 SceneRenderer::~SceneRenderer() = default;
+
+const ShaderProgram& SceneRenderer::programOf(size_t index) const { return *objects_.at(index)->program; }
 
 namespace {
 
@@ -332,6 +335,7 @@ bool SceneRenderer::render(SceneImages& out, std::string& error) {
     out.overdraw.assign(size_t(scene_.width) * scene_.height, 0);
     renderer.setOverdrawCounters(&out.overdraw);
   }
+  renderer.setCapture(capture_);
   for (auto& p : objects_) {
     DrawResult r = renderer.draw(p->call, fb);
     if (!r.ok) return error = mapRuntimeError(r.error, p->fragment), false;
@@ -343,6 +347,7 @@ bool SceneRenderer::render(SceneImages& out, std::string& error) {
     ++out.draws;
   }
   renderer.setOverdrawCounters(nullptr);
+  renderer.setCapture(nullptr);
   if (options_.wireframe && !drawWireframe(out, renderer, error)) return false;
   for (auto& p : objects_) {
     if (p->object->label.empty()) continue;

@@ -54,6 +54,12 @@ class SceneRenderer {
   bool render(SceneImages& out, std::string& error);
 
   const Scene& scene() const { return scene_; }
+  // Debug runs: render() hands `capture` to its Renderer (draw_capture.hpp); draw k is
+  // object k. Null (the default): none.
+  void setCapture(DrawCapture* capture) { capture_ = capture; }
+  size_t objectCount() const { return objects_.size(); }
+  // The program object `index` was drawn with (after prepare()).
+  const ShaderProgram& programOf(size_t index) const;
 
  private:
   struct Prepared;
@@ -65,6 +71,7 @@ class SceneRenderer {
   SceneRenderOptions options_;
   std::vector<std::unique_ptr<Prepared>> objects_;
   std::unique_ptr<TextureBinder> textures_;  // owns the textures the draws sample
+  DrawCapture* capture_ = nullptr;
 };
 
 // The mesh an object names (shape, or an OBJ file); throws MeshError for a bad OBJ.

@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/draw_capture.hpp"
 #include "pipeline/framebuffer.hpp"
+#include "pipeline/program.hpp"
 
 namespace pipette::shader_test {
 
@@ -24,12 +26,16 @@ struct TestResult {
   std::string diagnostics;             // compiler/linker output (errors and warnings)
   double seconds = 0;
   std::shared_ptr<pipeline::Framebuffer> framebuffer;  // the final image, when asked for
+  std::shared_ptr<const pipeline::ShaderProgram> program;  // the linked program, when asked for
 };
 
 struct RunOptions {
   bool keepFramebuffer = false;
   // Per shader invocation; piglit's shaders are small, and a runaway loop must end quickly.
   uint64_t instructionBudget = 250'000;
+  bool keepProgram = false;
+  // A debug run (draw_capture.hpp): every draw command reports to it. Null: none.
+  pipeline::DrawCapture* capture = nullptr;
 };
 
 TestResult runShaderTestFile(const std::string& path, const RunOptions& options = {});

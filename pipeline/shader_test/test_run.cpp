@@ -42,6 +42,7 @@ TestRun::TestRun(const ShaderTestFile& file, const RunOptions& options, TestResu
   framebuffer_->clearColor(glm::vec4(0.0f));
   framebuffer_->clearDepth(1.0f);
   renderer_.setInstructionBudget(options.instructionBudget);
+  renderer_.setCapture(options.capture);
   for (const TestCommand& c : file.commands)
     if (c.kind == CommandKind::LinkError) linkErrorExpected_ = true;
 }

@@ -213,6 +213,7 @@ void TestRun::finish() {
     result_.message = result_.failures.front() +
                       (result_.failures.size() > 1 ? " (and " + std::to_string(result_.failures.size() - 1) + " more)" : "");
   if (options_.keepFramebuffer) result_.framebuffer = framebuffer_;
+  if (options_.keepProgram && program_) result_.program = std::make_shared<const pipeline::ShaderProgram>(*program_);
 }
 
 }  // namespace pipette::shader_test
