@@ -11,3 +11,7 @@ endif()
 add_executable(pipette-interp-bench interpreter_bench.cpp)
 target_link_libraries(pipette-interp-bench PRIVATE pipette_frontend pipette_interpreter CLI11::CLI11)
 target_compile_definitions(pipette-interp-bench PRIVATE PIPETTE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The debugger's speed targets (docs/debugging.md, "Figures").
+add_executable(pipette-debugger-bench debugger_bench.cpp)
+target_link_libraries(pipette-debugger-bench PRIVATE pipette_debugger CLI11::CLI11)

@@ -158,7 +158,7 @@ std::vector<pl::TextureSpec> buildTextureSpecs(const RenderInputs& a) {
 
 // The scene the files name, with the command line's size, time and mouse applied; nothing
 // (the message printed) when a scene file is wrong.
-std::optional<pl::Scene> buildScene(const RenderInputs& a) {
+std::optional<pl::Scene> buildScene(const RenderInputs& a, std::string* error) {
   std::optional<pl::MeshSpec> mesh = pl::meshSpecFromName(a.meshName.empty() ? "sphere" : a.meshName);
   if (!mesh) throw UsageError("--mesh takes sphere, cube, torus, plane or a FILE.obj (got '" + a.meshName + "')");
   pl::Scene scene;
@@ -171,7 +171,8 @@ std::optional<pl::Scene> buildScene(const RenderInputs& a) {
     try {
       scene = pl::loadSceneFile(a.files[0]);
     } catch (const pl::SceneError& e) {
-      std::fprintf(stderr, "%s\n", e.what());
+      if (error) *error = e.what();
+      else std::fprintf(stderr, "%s\n", e.what());
       return std::nullopt;
     }
   } else if (a.files.size() == 1) {

@@ -42,9 +42,9 @@ void checkRenderInputs(RenderInputs& inputs);
 // --texture and the positional images, --filter and --wrap applied. Throws UsageError.
 std::vector<pipeline::TextureSpec> buildTextureSpecs(const RenderInputs& inputs);
 // The scene the files name (the demo when there are none), with --size, --time and --mouse
-// applied; nullopt when a scene file is wrong (its message printed to stderr). Throws
-// UsageError for files that do not go together.
-std::optional<pipeline::Scene> buildScene(const RenderInputs& inputs);
+// applied; nullopt when a scene file is wrong: its message (file:line) goes to `error` when
+// given, else to stderr. Throws UsageError for files that do not go together.
+std::optional<pipeline::Scene> buildScene(const RenderInputs& inputs, std::string* error = nullptr);
 // threads, --set and the textures as SceneRenderOptions (the rest left at their defaults).
 pipeline::SceneRenderOptions renderOptionsFor(const RenderInputs& inputs);
 

@@ -4,3 +4,8 @@
 file(GLOB DEBUGGER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(pipette_debugger STATIC ${DEBUGGER_SOURCES})
 target_link_libraries(pipette_debugger PUBLIC pipette_pipeline pipette_scene pipette_shader_test pipette_frontend)
+
+# The terminal REPL (`pipette debug`) builds on this library, in its own folder.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/repl/CMakeLists.txt)
+  add_subdirectory(repl)
+endif()

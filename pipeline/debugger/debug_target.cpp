@@ -4,6 +4,7 @@
 #include "pipeline/debugger/debug_target.hpp"
 
 #include <charconv>
+#include <cstdio>
 #include <sstream>
 
 #include "pipeline/shader_test/shader_test_runner.hpp"
@@ -111,9 +112,12 @@ bool checkPixel(const Selection& s, uint32_t width, uint32_t height, CaptureResu
   return false;
 }
 
-std::string noFragmentMessage(const Selection& s) {
-  return "no fragment reached pixel " + pixelText(s.pixel) +
-         ": it shows the background (clear) colour; pick a pixel the geometry covers";
+std::string noFragmentMessage(const Selection& s, const glm::vec4& background) {
+  char colour[96];
+  std::snprintf(colour, sizeof colour, "(%.3g, %.3g, %.3g, %.3g)", background.r, background.g, background.b,
+                background.a);
+  return "no fragment reached pixel " + pixelText(s.pixel) + ": it shows the background (clear) colour " + colour +
+         "; pick a pixel the geometry covers";
 }
 
 CaptureResult captureSceneFragment(pl::SceneRenderer& renderer, const pl::Scene& scene, const Selection& s) {
@@ -126,12 +130,12 @@ CaptureResult captureSceneFragment(pl::SceneRenderer& renderer, const pl::Scene&
   if (!chosen) {  // first pass: which fragments reach the pixel, and which one is visible
     pl::DrawCapture list = pl::DrawCapture::fragment(s.pixel.x, wy, std::nullopt);
     if (!renderWith(renderer, list, out, images)) return out;
-    if (list.fragments().empty()) return out.error = noFragmentMessage(s), out;
+    if (list.fragments().empty()) return out.error = noFragmentMessage(s, scene.background), out;
     chosen = chooseFragment(list.fragments(), s, out.error);
   }
   pl::DrawCapture capture = pl::DrawCapture::fragment(s.pixel.x, wy, chosen);
   if (!renderWith(renderer, capture, out, images)) return out;
-  if (capture.fragments().empty()) return out.error = noFragmentMessage(s), out;
+  if (capture.fragments().empty()) return out.error = noFragmentMessage(s, scene.background), out;
   if (!chooseFragment(capture.fragments(), Selection{s.stage, s.pixel, chosen}, out.error)) return out;
   if (!capture.recorded()) return out.error = "the fragment was not recorded (a Pipette bug)", out;
   const glm::vec4 finalPixel = images.image->colorTarget(0).loadPixel(s.pixel.x, wy);
@@ -228,15 +232,15 @@ CaptureResult captureShaderTest(const std::string& path, const Selection& s) {
     out.capture = std::move(c);
     return out;
   }
-  pl::DrawCapture list = pl::DrawCapture::fragment(0, 0, std::nullopt);
   shader_test::TestResult first = shader_test::runShaderTestFile(path, {true, 250'000, true, nullptr});
   if (!testRan(first, out)) return out;
   const uint32_t width = first.framebuffer->width(), height = first.framebuffer->height();
   if (!checkPixel(s, width, height, out)) return out;
   const uint32_t wy = height - 1 - s.pixel.y;
-  list = pl::DrawCapture::fragment(s.pixel.x, wy, std::nullopt);
+  pl::DrawCapture list = pl::DrawCapture::fragment(s.pixel.x, wy, std::nullopt);
   runTest(path, list);
-  if (list.fragments().empty()) return out.error = noFragmentMessage(s), out;
+  if (list.fragments().empty())
+    return out.error = noFragmentMessage(s, first.framebuffer->colorTarget(0).loadPixel(s.pixel.x, wy)), out;
   std::optional<uint32_t> chosen = chooseFragment(list.fragments(), s, out.error);
   if (!chosen) return out;
   pl::DrawCapture capture = pl::DrawCapture::fragment(s.pixel.x, wy, chosen);

@@ -1,8 +1,7 @@
 // The seam to the debugger: the student's (and the reference's) shader recorded at one pixel,
 // as a list of TraceSteps. The grader asks a PixelTracer; the debugger's pixel capture
-// (interpreter/debug + the renderer's capture, design decision 5) is what implements it.
-// Until that capture is on main, makePixelTracer() returns a tracer that says so, and the
-// explanation carries the region, the worst pixels and the crop without a trace.
+// (pipeline/debugger's captureScene, design decision 5) is what implements it; when no trace
+// can be had, the explanation carries the region, the worst pixels and the crop without one.
 #pragma once
 #include <memory>
 #include <optional>

@@ -15,5 +15,6 @@ pipette_add_test(pipeline_renderer_texturing_test SOURCES renderer_texturing_tes
 add_subdirectory(assets)
 add_subdirectory(scene)
 add_subdirectory(shader_test)
+add_subdirectory(debugger)
 add_subdirectory(grader)
 add_subdirectory(cli)

@@ -3,6 +3,7 @@
 pipette_add_test(grader_metrics_test SOURCES metrics_test.cpp LIBS pipette_grader)
 pipette_add_test(grader_assignment_file_test SOURCES assignment_file_test.cpp LIBS pipette_grader)
 pipette_add_test(grader_scoring_test SOURCES scoring_test.cpp trace_analysis_test.cpp LIBS pipette_grader)
+pipette_add_test(grader_pixel_tracer_test SOURCES pixel_tracer_test.cpp LIBS pipette_grader)
 pipette_add_test(grader_sandbox_test SOURCES sandbox_test.cpp LIBS pipette_grader)
 pipette_add_test(grader_samples_test SOURCES grade_samples_test.cpp LIBS pipette_grader)
 pipette_add_test(grader_batch_test SOURCES batch_test.cpp LIBS pipette_grader)
