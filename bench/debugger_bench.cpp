@@ -1,7 +1,7 @@
 // pipette-debugger-bench: the debugger's speed targets, each against an anchor measured in the
 // same run: (1) a debug session of a 1024x1024 frame, from the scene to the answer of its first
-// command (the capture renders the frame twice: once to list the pixel's fragments, once with
-// the recorder on), against one plain render of the same frame; (2) the --trace JSON of a
+// command (one render with the recorder on the pixel's fragments), against one plain render
+// of the same frame; (2) the --trace JSON of a
 // 1,000-iteration loop, capture to text, against a plain render of the same image.
 // Usage: pipette-debugger-bench [--repeat N]
 #include <algorithm>

@@ -31,15 +31,17 @@ std::optional<uint32_t> DrawCapture::laneOfPixel(int32_t qx, int32_t qy, uint32_
   return lane;
 }
 
-interp::DebugHook* DrawCapture::attach(std::shared_ptr<const interp::Module> module, uint32_t lane) {
+interp::DebugHook* DrawCapture::attach(std::shared_ptr<const interp::Module> module, uint32_t lane, uint32_t fragment) {
   hookedLane_ = lane;
+  recordedFragment_ = fragment;
   recorder_ = std::make_unique<interp::debug::TraceRecorder>(std::move(module), lane);
   return recorder_.get();
 }
 
 void DrawCapture::detach(const interp::RunResult& result) {
   if (!recorder_) return;
-  recording_ = recorder_->finish(result);
+  if (stage_ == Stage::Vertex) recording_ = recorder_->finish(result);
+  else recordings_[recordedFragment_] = recorder_->finish(result);
   recorder_.reset();
 }
 

@@ -41,7 +41,8 @@ class DrawCapture {
 
   // A fragment capture of window pixel (x, y) (x right, y UP, as the rasterizer counts; a PNG's
   // row r is window y = height - 1 - r). `hookFragment`: the index in draw order of the
-  // fragment at that pixel to record (nullopt: only list the fragments).
+  // fragment at that pixel to record; nullopt: every fragment at the pixel, as far as one
+  // batch run can be recorded once (two fragments of the pixel in one batch: the first).
   static DrawCapture fragment(uint32_t x, uint32_t y, std::optional<uint32_t> hookFragment);
   // A vertex capture: vertex `vertex` (an index into the draw's vertices, instance 0) of draw
   // `draw` (counted from 0 since the capture was set).
@@ -57,10 +58,14 @@ class DrawCapture {
   // Results, once the draws are done.
   const std::vector<PixelFragment>& fragments() const { return fragments_; }
   uint32_t drawsSeen() const { return drawsSeen_; }
-  bool recorded() const { return recording_.has_value(); }
-  // The recording of the hooked invocation (recorded() only); the capture gives it away.
-  interp::debug::Recording takeRecording() { return std::move(*recording_); }
-  const interp::debug::Recording* recording() const { return recording_ ? &*recording_ : nullptr; }
+  // The vertex's recording, or fragment `fragment`'s (when it was recorded); the capture
+  // gives it away.
+  bool recorded(uint32_t fragment = 0) const {
+    return stage_ == Stage::Vertex ? recording_.has_value() : fragment < recordings_.size() && recordings_[fragment];
+  }
+  interp::debug::Recording takeRecording(uint32_t fragment = 0) {
+    return stage_ == Stage::Vertex ? std::move(*recording_) : std::move(*recordings_[fragment]);
+  }
   // The hooked invocation's lane in its batch and, for a vertex, its clip-space gl_Position
   // as the renderer stored it in the vertex record.
   uint32_t hookedLane() const { return hookedLane_; }
@@ -73,9 +78,14 @@ class DrawCapture {
   std::optional<uint32_t> laneOfPixel(int32_t qx, int32_t qy, uint32_t coverage) const;
   // A fragment at the pixel is about to be shaded (in draw order): its index, and whether it
   // is the one to hook (then attach() comes next).
-  uint32_t addFragment(const PixelFragment& f) { fragments_.push_back(f); return uint32_t(fragments_.size() - 1); }
+  uint32_t addFragment(const PixelFragment& f) {
+    fragments_.push_back(f);
+    recordings_.emplace_back();
+    return uint32_t(fragments_.size() - 1);
+  }
   PixelFragment& fragmentAt(uint32_t index) { return fragments_[index]; }
-  bool wantsHook(uint32_t fragmentIndex) const { return !recording_ && !recorder_ && hookFragment_ == fragmentIndex; }
+  // Whether to record fragment `index` (one recorder per batch run: none is attached yet).
+  bool wantsHook(uint32_t index) const { return !recorder_ && (!hookFragment_ || *hookFragment_ == index); }
   // Reads only what stays fixed during a draw: the vertex stage's threads ask concurrently,
   // and exactly one of them holds the vertex.
   bool wantsVertex(uint32_t firstVertex, uint32_t count) const {
@@ -83,7 +93,8 @@ class DrawCapture {
   }
   // A recorder for lane `lane` of a batch running `module`; the caller sets it as the batch's
   // hook for one run, then calls detach() with the run's result.
-  interp::DebugHook* attach(std::shared_ptr<const interp::Module> module, uint32_t lane);
+  // `fragment`: the index of the fragment recorded (fragment captures).
+  interp::DebugHook* attach(std::shared_ptr<const interp::Module> module, uint32_t lane, uint32_t fragment = 0);
   void detach(const interp::RunResult& result);
   void setVertexPosition(const glm::vec4& p) { vertexPosition_ = p; }
   // After the last draw: marks the fragment that wrote the final colour.
@@ -98,7 +109,9 @@ class DrawCapture {
   uint32_t hookedLane_ = 0;
   glm::vec4 vertexPosition_{0.0f};
   std::unique_ptr<interp::debug::TraceRecorder> recorder_;
-  std::optional<interp::debug::Recording> recording_;
+  uint32_t recordedFragment_ = 0;  // the one recorder_ records
+  std::optional<interp::debug::Recording> recording_;                // the vertex's
+  std::vector<std::optional<interp::debug::Recording>> recordings_;  // per fragment
 };
 
 }  // namespace pipette::pipeline

@@ -646,7 +646,7 @@ bool noteCapturedFragments(const FragmentContext& c, TileWorker& w) {
     w.captured[s] = int32_t(index);
     w.capturedLane[s] = uint8_t(*lane);
     if (capture.wantsHook(index)) {
-      w.stage->batch().setDebugHook(capture.attach(w.stage->modulePointer(), s * kQuadLanes + *lane));
+      w.stage->batch().setDebugHook(capture.attach(w.stage->modulePointer(), s * kQuadLanes + *lane, index));
       hooked = true;
     }
   }

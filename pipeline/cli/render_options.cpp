@@ -182,7 +182,7 @@ std::optional<pl::Scene> buildScene(const RenderInputs& a, std::string* error) {
   } else {
     if (fe::stageFromPath(a.files[0]) == fe::ShaderStage::Fragment &&
         fe::stageFromPath(a.files[1]) == fe::ShaderStage::Vertex)
-      throw UsageError("give the vertex shader first: pipette render " + a.files[1] + " " + a.files[0]);
+      throw UsageError("give the vertex shader first: pipette " + a.command + " " + a.files[1] + " " + a.files[0]);
     scene = pl::makeShaderPairScene(a.files[0], a.files[1], *mesh);
   }
   if (a.size && !a.files.empty()) scene.width = a.size->first, scene.height = a.size->second;

@@ -19,6 +19,7 @@ namespace pipette::cli {
 
 // The shared options as typed, and what they mean once checked (checkRenderInputs).
 struct RenderInputs {
+  std::string command = "render";       // the command's name, for messages ("debug")
   std::vector<std::string> positional;  // shaders or a scene, images and a mesh, as given
   std::string meshName, sizeText, timeText, mouseText, threadsText, filter, wrap;
   std::vector<std::string> setTexts, textureArgs;

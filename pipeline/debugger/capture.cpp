@@ -3,6 +3,8 @@
 // shader's SourceMap.
 #include "pipeline/debugger/capture.hpp"
 
+#include <algorithm>
+
 namespace pipette::debugger {
 
 namespace {
@@ -20,7 +22,7 @@ std::vector<NamedValue> variablesOfRole(const Capture& c, VariableRole role, boo
     if (v.role != role || v.temporary) continue;
     if (role == VariableRole::Uniform && v.type.kind == dbg::GlslType::Kind::Opaque) continue;
     NamedValue n;
-    n.name = v.name;
+    n.name = c.studentName(v.name);
     n.variable = i;
     if (atEnd) {
       n.value = r.finalValue(i);
@@ -38,6 +40,12 @@ std::vector<NamedValue> variablesOfRole(const Capture& c, VariableRole role, boo
 std::vector<NamedValue> Capture::inputs() const { return variablesOfRole(*this, VariableRole::Input, false); }
 std::vector<NamedValue> Capture::uniforms() const { return variablesOfRole(*this, VariableRole::Uniform, false); }
 std::vector<NamedValue> Capture::outputs() const { return variablesOfRole(*this, VariableRole::Output, true); }
+
+std::string Capture::studentName(const std::string& compiledName) const {
+  if (!compiledName.starts_with("pipette_")) return compiledName;
+  const std::string gl = "gl_" + compiledName.substr(8);
+  return std::find(legacyNames.begin(), legacyNames.end(), gl) != legacyNames.end() ? gl : compiledName;
+}
 
 std::string Capture::fileOf(uint32_t line) const {
   const interp::Module& m = module();

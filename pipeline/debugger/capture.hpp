@@ -63,6 +63,10 @@ struct Capture {
   // (sourceLines[file][line - 1]), and how the compiled text's lines map to them.
   std::vector<std::vector<std::string>> sourceLines;
   frontend::SourceMap sourceMap;
+  // The legacy gl_ names the frontend lowered (gl_FragColor is compiled as pipette_FragColor):
+  // the values are shown under the student's gl_ name.
+  std::vector<std::string> legacyNames;
+  std::string studentName(const std::string& compiledName) const;
 
   const dbg::LaneRecording& lane() const { return recording.lane(); }
   const interp::Module& module() const { return *recording.module; }

@@ -39,6 +39,7 @@ std::vector<std::string> studentLines(const fe::CompiledShader& shader) {
 // The source text and line map of the stage that was recorded.
 void attachSource(Capture& c, const fe::CompiledShader& shader) {
   c.sourceMap = shader.sourceMap;
+  c.legacyNames = shader.legacyNames;
   const interp::Module& m = c.module();
   c.sourceLines.assign(m.sourceFiles.size(), {});
   for (size_t f = 0; f < m.sourceFiles.size(); ++f)
@@ -100,7 +101,7 @@ std::shared_ptr<Capture> fragmentCapture(pl::DrawCapture& capture, const Selecti
   c->fragCoord = glm::vec4(float(s.pixel.x) + 0.5f, float(height - 1 - s.pixel.y) + 0.5f, f.depth, f.oneOverW);
   c->draw = f.draw;
   c->written = writtenFor(f, finalPixel);
-  c->recording = capture.takeRecording();
+  c->recording = capture.takeRecording(chosen);
   return c;
 }
 
@@ -120,24 +121,23 @@ std::string noFragmentMessage(const Selection& s, const glm::vec4& background) {
          "; pick a pixel the geometry covers";
 }
 
+// One render records every fragment at the pixel (or the one asked for); a second is needed
+// only when the chosen one shared its batch with an earlier fragment of the pixel.
 CaptureResult captureSceneFragment(pl::SceneRenderer& renderer, const pl::Scene& scene, const Selection& s) {
   CaptureResult out;
   if (!checkPixel(s, scene.width, scene.height, out)) return out;
   const uint32_t wy = scene.height - 1 - s.pixel.y;  // window rows count up from the bottom
   pl::SceneImages images;
-  std::optional<uint32_t> chosen = s.fragment;
-  std::vector<pl::PixelFragment> listed;
-  if (!chosen) {  // first pass: which fragments reach the pixel, and which one is visible
-    pl::DrawCapture list = pl::DrawCapture::fragment(s.pixel.x, wy, std::nullopt);
-    if (!renderWith(renderer, list, out, images)) return out;
-    if (list.fragments().empty()) return out.error = noFragmentMessage(s, scene.background), out;
-    chosen = chooseFragment(list.fragments(), s, out.error);
-  }
-  pl::DrawCapture capture = pl::DrawCapture::fragment(s.pixel.x, wy, chosen);
+  pl::DrawCapture capture = pl::DrawCapture::fragment(s.pixel.x, wy, s.fragment);
   if (!renderWith(renderer, capture, out, images)) return out;
   if (capture.fragments().empty()) return out.error = noFragmentMessage(s, scene.background), out;
-  if (!chooseFragment(capture.fragments(), Selection{s.stage, s.pixel, chosen}, out.error)) return out;
-  if (!capture.recorded()) return out.error = "the fragment was not recorded (a Pipette bug)", out;
+  std::optional<uint32_t> chosen = chooseFragment(capture.fragments(), s, out.error);
+  if (!chosen) return out;
+  if (!capture.recorded(*chosen)) {
+    capture = pl::DrawCapture::fragment(s.pixel.x, wy, chosen);
+    if (!renderWith(renderer, capture, out, images)) return out;
+  }
+  if (!capture.recorded(*chosen)) return out.error = "the fragment was not recorded (a Pipette bug)", out;
   const glm::vec4 finalPixel = images.image->colorTarget(0).loadPixel(s.pixel.x, wy);
   std::shared_ptr<Capture> c = fragmentCapture(capture, s, scene.width, scene.height, *chosen, finalPixel);
   attachSource(*c, renderer.programOf(c->draw).fragmentShader);
@@ -237,17 +237,19 @@ CaptureResult captureShaderTest(const std::string& path, const Selection& s) {
   const uint32_t width = first.framebuffer->width(), height = first.framebuffer->height();
   if (!checkPixel(s, width, height, out)) return out;
   const uint32_t wy = height - 1 - s.pixel.y;
-  pl::DrawCapture list = pl::DrawCapture::fragment(s.pixel.x, wy, std::nullopt);
-  runTest(path, list);
-  if (list.fragments().empty())
-    return out.error = noFragmentMessage(s, first.framebuffer->colorTarget(0).loadPixel(s.pixel.x, wy)), out;
-  std::optional<uint32_t> chosen = chooseFragment(list.fragments(), s, out.error);
-  if (!chosen) return out;
-  pl::DrawCapture capture = pl::DrawCapture::fragment(s.pixel.x, wy, chosen);
+  pl::DrawCapture capture = pl::DrawCapture::fragment(s.pixel.x, wy, s.fragment);
   shader_test::TestResult r = runTest(path, capture);
   if (!testRan(r, out)) return out;
-  if (!capture.recorded() || *chosen >= capture.fragments().size())
-    return out.error = "the fragment was not recorded (a Pipette bug)", out;
+  if (capture.fragments().empty())
+    return out.error = noFragmentMessage(s, r.framebuffer->colorTarget(0).loadPixel(s.pixel.x, wy)), out;
+  std::optional<uint32_t> chosen = chooseFragment(capture.fragments(), s, out.error);
+  if (!chosen) return out;
+  if (!capture.recorded(*chosen)) {
+    capture = pl::DrawCapture::fragment(s.pixel.x, wy, chosen);
+    r = runTest(path, capture);
+    if (!testRan(r, out)) return out;
+  }
+  if (!capture.recorded(*chosen)) return out.error = "the fragment was not recorded (a Pipette bug)", out;
   const glm::vec4 finalPixel = r.framebuffer->colorTarget(0).loadPixel(s.pixel.x, wy);
   std::shared_ptr<Capture> c = fragmentCapture(capture, s, width, height, *chosen, finalPixel);
   attachSource(*c, r.program->fragmentShader);

@@ -1,10 +1,10 @@
 // DebugTarget: what to debug and how to get there. From the same inputs `pipette render` takes
 // (a Scene and SceneRenderOptions, see pipeline/cli/render_options.hpp) or a .shader_test
 // file, plus the selection (--pixel X,Y in PNG coordinates, --fragment N, --vertex N,
-// --draw N), it renders the scene with the unoptimized SPIR-V, once to list the fragments
-// that reach the pixel and find the visible one, and once more with a TraceRecorder attached
-// to the batch that shades the chosen fragment (or runs the chosen vertex). Exactness by
-// construction: the same draws on the same engine; the recorder only observes.
+// --draw N), it renders the scene with the unoptimized SPIR-V and a TraceRecorder attached
+// to the batches that shade the fragments at the pixel (or run the chosen vertex), then keeps
+// the chosen fragment's recording (the visible one by default). Exactness by construction:
+// the same draws on the same engine; the recorder only observes.
 #pragma once
 #include <cstdint>
 #include <memory>

@@ -136,10 +136,15 @@ TEST(DebugSession, LanesOfTheQuad) {
   EXPECT_TRUE(q[1].current);
   EXPECT_EQ(q[0].fragCoord.x, 4.5f);
   std::string error;
+  while (s.location().line != 6) s.stepIn();
+  const uint32_t before = s.step();
   ASSERT_TRUE(s.selectLane(0, &error)) << error;
-  s.restart();
-  while (s.location().line != 9) s.stepIn();
-  EXPECT_EQ(s.evaluate("gl_FragCoord.x").ok ? asFloat(s.evaluate("gl_FragCoord.x")) : 0.0f, 4.5f);
+  EXPECT_EQ(s.lane(), 0u);
+  EXPECT_EQ(s.recording().lane % 4, 0u);  // the quad's lower-left pixel
+  EXPECT_TRUE(s.quad()[0].current);
+  EXPECT_EQ(s.location().line, 6u);  // the lanes run together: the same statement
+  EXPECT_EQ(s.step(), before);
+  EXPECT_FLOAT_EQ(asFloat(s.evaluate("acc")), 0.0f);
   EXPECT_FALSE(s.selectLane(7, &error));
 }
 

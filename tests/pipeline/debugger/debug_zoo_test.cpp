@@ -205,10 +205,9 @@ TEST(DebugZoo, LegacyBuiltIns) {
   ASSERT_TRUE(c);
   const std::array<uint8_t, 4> plain = plainPixel(scene, {}, 11, 5);
   EXPECT_EQ(unorm(c->written.color), plain);
-  ASSERT_FALSE(c->outputs().empty());
-  const interp::debug::Value& out = c->outputs().front().value;
-  ASSERT_EQ(out.words.size(), 4u);
-  EXPECT_EQ(pl::toUnorm8(std::bit_cast<float>(out.words[0])), plain[0]);
+  std::string names;
+  for (const NamedValue& v : c->outputs()) names += v.name + " ";
+  EXPECT_EQ(unorm(outputVec4(*c, "gl_FragColor")), plain) << names;
   EXPECT_FLOAT_EQ(lastFloat(*c, "c"), 11.5f / 16.0f);
 }
 
@@ -229,7 +228,9 @@ TEST(DebugZoo, EsOneHundredShader) {
 }
 
 TEST(DebugZoo, VertexOfAShaderPair) {
-  pl::Scene scene = pl::makeShaderPairScene("zoo.vert", "zoo.frag", pl::MeshSpec{"cube"});
+  pl::MeshSpec cube;
+  cube.shape = "cube";
+  pl::Scene scene = pl::makeShaderPairScene("zoo.vert", "zoo.frag", cube);
   scene.width = 32;
   scene.height = 32;
   scene.objects[0].vertex.text =
