@@ -83,3 +83,26 @@ TEST(PixelFragments, EveryDrawAtThePixelInOrder) {
 
 }  // namespace
 }  // namespace pipette::debugger::testing
+
+namespace pipette::debugger::testing {
+namespace {
+
+TEST(ShaderTestCapture, APixelOfTheTestWindow) {
+  const std::string path = std::string(PIPETTE_SOURCE_DIR) + "/tests/pipeline/shader_test/cases/pass-green.shader_test";
+  Selection s;
+  s.pixel = {10, 20};
+  CaptureResult r = captureShaderTest(path, s);
+  ASSERT_TRUE(r.ok()) << r.error;
+  EXPECT_EQ(r.capture->written.kind, Written::Kind::Color);
+  EXPECT_EQ(unorm(r.capture->written.color), (std::array<uint8_t, 4>{0, 255, 0, 255}));  // what the test probes
+  EXPECT_EQ(unorm(outputVec4(*r.capture, "gl_FragColor")), (std::array<uint8_t, 4>{0, 255, 0, 255}));
+  s.stage = Stage::Vertex;
+  s.vertex = 2;
+  CaptureResult v = captureShaderTest(path, s);
+  ASSERT_TRUE(v.ok()) << v.error;
+  EXPECT_EQ(v.capture->stage, Stage::Vertex);
+  EXPECT_TRUE(v.capture->lane().inconsistent.empty());
+}
+
+}  // namespace
+}  // namespace pipette::debugger::testing
