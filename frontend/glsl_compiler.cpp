@@ -166,17 +166,6 @@ void honourUniformInitializers(ShaderStage stage, CompiledShader& out) {
   out.diagnostics.erase(std::remove_if(out.diagnostics.begin(), out.diagnostics.end(), dropped), out.diagnostics.end());
 }
 
-// The dialect of a text without #version. Until Pipette's Shadertoy wrapper (pipeline) says
-// "300 es" in ShaderSource::versionWhenAbsent, its prelude is recognized by the output it
-// declares under Pipette's reserved prefix; drop this rule when the wrapper sets the field.
-std::string versionWhenAbsent(const ShaderSource& src, const SourceText& text) {
-  if (!src.versionWhenAbsent.empty() || src.stage != ShaderStage::Fragment) return src.versionWhenAbsent;
-  std::vector<GlslToken> tokens = tokenizeGlsl(text.text());
-  for (size_t i = 0; i + 3 < tokens.size(); ++i)
-    if (tokens[i].text == "out" && tokens[i + 1].text == "vec4" && tokens[i + 2].text == "pipette_fragColor") return "300 es";
-  return {};
-}
-
 // The student heard about their shader from the as-written parse; of the lowered parse's messages
 // only its errors (what Pipette cannot lower) and the dropped-initializer warning that
 // honourUniformInitializers acts on are kept. Its other warnings are about the lowered text.
@@ -189,7 +178,7 @@ void compileInto(const ShaderSource& src, const CompileOptions& options, Compile
   SourceText source(src.text);
   out.sourceText = source.text();
   if (!checkSource(source, src.path, out.diagnostics)) return;
-  VersionDirective version = findVersionDirective(source, versionWhenAbsent(src, source));
+  VersionDirective version = findVersionDirective(source, src.versionWhenAbsent);
   LoweringPlan plan = planLowering(version, src.stage, source.text());
   out.legacyNames = plan.legacyNames;
   std::vector<Diagnostic> asWritten;

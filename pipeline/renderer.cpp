@@ -58,7 +58,7 @@ bool writesClipDistance(const frontend::CompiledShader& vs);
 // 2. Primitive assembly.
 void assembleAllPrimitives(const DrawContext& d, DrawResult& result);
 // 3. Clipping, the perspective divide and viewport transform, culling, set-up, binning.
-uint64_t setUpAndBin(const DrawContext& d);
+void setUpAndBin(const DrawContext& d, DrawResult& result);
 void transformVertices(const SetupContext& c, Renderer::Scratch& s, unsigned parts);
 void setUpPart(const SetupContext& c, std::span<const AssembledPrimitive> primitives, SetupChunk& chunk);
 void setUpTriangle(const SetupContext& c, SetupChunk& chunk, std::array<uint32_t, 3> v, uint32_t provoking);
@@ -70,6 +70,8 @@ void shadeTiles(const FragmentContext& c, Renderer::Scratch& s, unsigned workers
 void shadeTile(const FragmentContext& c, TileWorker& w, uint32_t tile);
 bool shadeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger, const Quad* quads, uint32_t count);
 void mergeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger);
+void countNonFinite(const FragmentStage& stage, uint32_t targets, uint32_t slot, const Quad& q, uint32_t live,
+                    DrawStats& stats);
 void collectTileResults(const Renderer::Scratch& s, unsigned workers, DrawResult& result);
 
 }  // namespace
@@ -93,7 +95,7 @@ DrawResult Renderer::draw(const DrawCall& call, Framebuffer& framebuffer) {
   //    viewport transform, culling and triangle set-up, then binning into tiles. The divide
   //    and the viewport transform are done first, once per vertex instead of once per
   //    triangle corner: a vertex is shared by about six triangles (see setUpAndBin).
-  result.stats.trianglesRasterized = setUpAndBin(d);
+  setUpAndBin(d, result);
   // 4. Tile by tile: rasterization into 2x2 quads, early depth, the fragment stage, late depth
   //    and blending (the output merger).
   shadeFragments(d, result);
@@ -110,6 +112,7 @@ struct alignas(64) SetupChunk {
   std::vector<float> extraRecords;
   ClippedPolygon polygon;
   std::optional<Clipper> clipper;
+  uint64_t outside = 0;  // primitives the clipper dropped whole
 };
 
 // One worker's share of phase 4: its own batch, quads and counters. Aligned to cache lines, so
@@ -160,6 +163,21 @@ struct Renderer::Scratch {
   size_t tileTakenSize = 0;
   const interp::Module* fragmentModule = nullptr;  // whose tileWorkers' stages are
 };
+
+void DrawStats::add(const DrawStats& o) {
+  verticesShaded += o.verticesShaded;
+  primitivesAssembled += o.primitivesAssembled;
+  trianglesRasterized += o.trianglesRasterized;
+  fragmentsShaded += o.fragmentsShaded;
+  fragmentsWritten += o.fragmentsWritten;
+  primitivesOutside += o.primitivesOutside;
+  if (o.nonFiniteFragments) {
+    bool first = nonFiniteFragments == 0 || o.firstNonFiniteY > firstNonFiniteY ||
+                 (o.firstNonFiniteY == firstNonFiniteY && o.firstNonFiniteX < firstNonFiniteX);
+    if (first) firstNonFiniteX = o.firstNonFiniteX, firstNonFiniteY = o.firstNonFiniteY;
+    nonFiniteFragments += o.nonFiniteFragments;
+  }
+}
 
 Renderer::Renderer(unsigned threads) : threads_(std::max(1u, threads)), scratch_(std::make_unique<Scratch>()) {}
 Renderer::~Renderer() = default;
@@ -288,7 +306,7 @@ struct SetupContext {
 // Set-up runs in `parts` parts on as many threads; then the clipped vertices are appended to
 // the records in part order and the parts binned (in parallel again). Triangles and records
 // come out as a single thread would make them.
-uint64_t setUpAndBin(const DrawContext& d) {
+void setUpAndBin(const DrawContext& d, DrawResult& result) {
   Renderer::Scratch& s = d.s;
   const Framebuffer& fb = d.framebuffer;
   if (!s.rasterizer || s.rasterizer->width() != fb.width() || s.rasterizer->height() != fb.height())
@@ -312,9 +330,9 @@ uint64_t setUpAndBin(const DrawContext& d) {
   runChunks(s.pool.get(), s.primitives.size(), parts, 1, [&](unsigned k, size_t begin, size_t end) {
     setUpPart(c, std::span(s.primitives).subspan(begin, end - begin), s.chunks[k]);
   });
-  const uint64_t triangles = joinAndBin(c, s, parts);
+  result.stats.trianglesRasterized = joinAndBin(c, s, parts);
+  for (unsigned k = 0; k < parts; ++k) result.stats.primitivesOutside += s.chunks[k].outside;
   noPerspective.restore(s.records, s.recordCount);
-  return triangles;
 }
 
 // Each shaded vertex's window position (perspective divide, viewport, depth range) and clip
@@ -357,12 +375,14 @@ void setUpPart(const SetupContext& c, std::span<const AssembledPrimitive> primit
   };
   chunk.triangles.clear();
   chunk.extraRecords.clear();
+  chunk.outside = 0;
   for (const AssembledPrimitive& p : primitives) {
     if (p.vertexCount == 3) {
       ClipOutcome o = clipper.clipTriangle(record(p.vertex[0]), record(p.vertex[1]), record(p.vertex[2]),
                                            c.outcodes[p.vertex[0]], c.outcodes[p.vertex[1]], c.outcodes[p.vertex[2]],
                                            chunk.polygon);
       if (o == ClipOutcome::Inside) setUpTriangle(c, chunk, p.vertex, p.provoking);
+      chunk.outside += o == ClipOutcome::Culled;
       if (o != ClipOutcome::Clipped) continue;
       uint32_t base = appendPolygon();
       for (uint32_t i = 1; i + 1 < chunk.polygon.count; ++i)
@@ -370,7 +390,10 @@ void setUpPart(const SetupContext& c, std::span<const AssembledPrimitive> primit
     } else if (p.vertexCount == 2) {
       std::array<uint32_t, 2> v = {p.vertex[0], p.vertex[1]};
       ClipOutcome o = clipper.clipLine(record(v[0]), record(v[1]), chunk.polygon);
-      if (o == ClipOutcome::Culled) continue;
+      if (o == ClipOutcome::Culled) {
+        ++chunk.outside;
+        continue;
+      }
       if (o == ClipOutcome::Clipped) {
         uint32_t base = appendPolygon();
         v = {base, base + 1};
@@ -379,7 +402,10 @@ void setUpPart(const SetupContext& c, std::span<const AssembledPrimitive> primit
       uint32_t n = setupLine(window(v[0]), window(v[1]), raster.lineWidth, v[0], v[1], p.provoking, c.scissor, halves);
       chunk.triangles.insert(chunk.triangles.end(), halves.begin(), halves.begin() + n);
     } else {
-      if (!clipper.isPointVisible(record(p.vertex[0]))) continue;
+      if (!clipper.isPointVisible(record(p.vertex[0]))) {
+        ++chunk.outside;
+        continue;
+      }
       float size = raster.pointSize;
       if (raster.programPointSize && c.layout.pointSizeOffset >= 0) size = record(p.vertex[0])[c.layout.pointSizeOffset];
       std::array<SetupTriangle, 2> halves;
@@ -607,6 +633,7 @@ void mergeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger) {
     if (!c.earlyDepth) live = merger.testDepthQuad(q.x, q.y, stage.writesDepth() ? stage.depthQuad(s) : b.depth(s), live);
     if (!live) continue;
     w.stats.fragmentsWritten += uint32_t(std::popcount(live));
+    countNonFinite(stage, targets, s, q, live, w.stats);
     for (uint32_t target = 0; target < targets; ++target) {
       if (w.plainOutputs[target]) {
         merger.storeQuadRgba8(target, q.x, q.y, w.packed[target].data() + s * kQuadLanes, live);
@@ -619,14 +646,36 @@ void mergeQuads(const FragmentContext& c, TileWorker& w, OutputMerger& merger) {
   }
 }
 
+// A float whose exponent bits are all ones is a NaN or an infinity.
+bool nonFinite(float x) { return (std::bit_cast<uint32_t>(x) & 0x7f800000u) == 0x7f800000u; }
+
+// The live fragments of quad slot `slot` whose colour outputs hold a NaN or an infinity, counted
+// into `stats` with the first of their pixels in reading order (highest y, then lowest x).
+void countNonFinite(const FragmentStage& stage, uint32_t targets, uint32_t slot, const Quad& q, uint32_t live,
+                    DrawStats& stats) {
+  for (uint32_t l = 0; l < kQuadLanes; ++l) {
+    if (!((live >> l) & 1u)) continue;
+    bool bad = false;
+    for (uint32_t target = 0; target < targets && !bad; ++target) {
+      if (!stage.hasColorOutput(target)) continue;
+      glm::vec4 c = stage.color(target, slot * kQuadLanes + l);
+      bad = nonFinite(c.x) || nonFinite(c.y) || nonFinite(c.z) || nonFinite(c.w);
+    }
+    if (!bad) continue;
+    DrawStats one;
+    one.nonFiniteFragments = 1;
+    one.firstNonFiniteX = quadLaneX(q.x, l), one.firstNonFiniteY = quadLaneY(q.y, l);
+    stats.add(one);
+  }
+}
+
 // The workers' counts added up, and the failure of the lowest failing tile, so the message
 // does not depend on thread timing.
 void collectTileResults(const Renderer::Scratch& s, unsigned workers, DrawResult& result) {
   const TileWorker* first = nullptr;
   for (unsigned k = 0; k < workers; ++k) {
     const TileWorker& w = s.tileWorkers[k];
-    result.stats.fragmentsShaded += w.stats.fragmentsShaded;
-    result.stats.fragmentsWritten += w.stats.fragmentsWritten;
+    result.stats.add(w.stats);
     if (w.failedTile != ~0u && (!first || w.failedTile < first->failedTile)) first = &w;
   }
   if (first) {

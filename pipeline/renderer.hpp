@@ -51,6 +51,17 @@ struct DrawStats {
   uint64_t trianglesRasterized = 0;  // after clipping and culling
   uint64_t fragmentsShaded = 0;      // covered lanes that ran the fragment shader
   uint64_t fragmentsWritten = 0;     // passed depth and discard
+  // Primitives the clipper dropped whole: outside the view volume, or behind the eye. When
+  // every primitive is among them the draw drew nothing, which render warns about.
+  uint64_t primitivesOutside = 0;
+  // Written fragments with a NaN or infinite colour component (an 8-bit target stores them
+  // as 0 or 1, a silently wrong picture), and the topmost, then leftmost, of their pixels in
+  // window coordinates (y up): the first in an image viewer's reading order.
+  uint64_t nonFiniteFragments = 0;
+  uint32_t firstNonFiniteX = 0, firstNonFiniteY = 0;
+
+  // Adds `other`'s counts; the first non-finite pixel stays the first of both.
+  void add(const DrawStats& other);
 };
 
 struct DrawResult {

@@ -1,5 +1,6 @@
 // `pipette compile FILE [FILE] [--stage vert|frag] [--disasm] [--reflect] [--optimize]`:
-// compiles one shader, or a vertex + fragment pair which is also link-checked; diagnostics go to
+// compiles one shader (a fragment-only Shadertoy or Book-of-Shaders file as `pipette render`
+// wraps it), or a vertex + fragment pair which is also link-checked; diagnostics go to
 // stderr in clang style; exit 1 on any error in the shaders, 2 on a bad command line.
 #include <cstdio>
 #include <fstream>
@@ -12,7 +13,9 @@
 #include "frontend/glsl_compiler.hpp"
 #include "frontend/reflection.hpp"
 #include "frontend/spirv_disassembly.hpp"
+#include "frontend/stage_from_text.hpp"
 #include "frontend/stage_linker.hpp"
+#include "pipeline/scene/fullscreen_shader.hpp"
 #include "pipeline/cli/commands.hpp"
 
 namespace pipette::cli {
@@ -20,44 +23,32 @@ namespace pipette::cli {
 namespace {
 
 namespace fe = pipette::frontend;
+namespace pl = pipette::pipeline;
 
 constexpr const char* kDescription =
     "compile GLSL to SPIR-V; print diagnostics, disassembly, reflection\n"
     "Compiles GLSL to SPIR-V and prints diagnostics (file:line:col). With two files, the first\n"
     "vertex and one fragment shader are also link-checked. The stage comes from the extension\n"
-    "(.vert .vs .vsh / .frag .fs .fsh); use --stage for others (.glsl).\n";
+    "(.vert .vs .vsh / .frag .fs .fsh), else from what the code uses (gl_Position, gl_FragColor,\n"
+    "mainImage...); --stage is needed only when neither tells. A fragment shader alone compiles as\n"
+    "pipette render draws it: a Shadertoy mainImage gets the same wrapper (iTime, iResolution...).\n";
 
 struct CompileArgs {
   std::vector<std::string> files;
   std::string stageName;
   std::optional<fe::ShaderStage> stage;
   bool disasm = false, reflect = false, optimize = false;
+  std::vector<std::string> texts;  // the files' contents, read before the stages are told
 };
 
-// Stage of file `index`: its extension, else --stage, else (for a pair) vertex then fragment.
+// Stage of file `index`: its extension, else --stage, else what its code uses (gl_FragColor,
+// mainImage, gl_Position...), else (for a pair) vertex then fragment, as pipette render takes them.
 std::optional<fe::ShaderStage> stageFor(const CompileArgs& a, size_t index) {
   if (auto s = fe::stageFromPath(a.files[index])) return s;
   if (a.stage && a.files.size() == 1) return a.stage;
+  if (auto s = fe::stageFromText(a.texts[index])) return s;
   if (a.files.size() == 2) return index == 0 ? fe::ShaderStage::Vertex : fe::ShaderStage::Fragment;
   return std::nullopt;
-}
-
-// The files and the stage option, checked before anything is read: one or two files whose
-// stages are known, and one of each stage for a pair.
-void checkArgs(CompileArgs& a) {
-  if (a.files.empty() || a.files.size() > 2)
-    throw UsageError("give one shader, or a vertex and a fragment shader to link (got " + std::to_string(a.files.size()) +
-                     " files)");
-  if (!a.stageName.empty()) {
-    a.stage = fe::stageFromName(a.stageName);
-    if (!a.stage) throw UsageError("--stage takes 'vert' or 'frag', not '" + a.stageName + "'");
-  }
-  for (size_t i = 0; i < a.files.size(); ++i)
-    if (!stageFor(a, i))
-      throw UsageError(a.files[i] + ": cannot tell the shader stage from the file name; use --stage vert or --stage frag");
-  if (a.files.size() == 2 && *stageFor(a, 0) == *stageFor(a, 1))
-    throw UsageError("'" + a.files[0] + "' and '" + a.files[1] + "' are both " + fe::stageName(*stageFor(a, 0)) +
-                     " shaders; give one vertex and one fragment shader");
 }
 
 std::optional<std::string> readFile(const std::string& path) {
@@ -69,16 +60,48 @@ std::optional<std::string> readFile(const std::string& path) {
   return s.str();
 }
 
-bool compileOne(const CompileArgs& a, size_t index, fe::CompiledShader& out) {
-  const std::string& path = a.files[index];
-  std::optional<std::string> text = readFile(path);
-  if (!text) {
-    std::fprintf(stderr, "%s: error: cannot read the file (does it exist, and may you read it?)\n", path.c_str());
-    return false;
+// The files and the stage option, checked before anything is compiled: one or two readable
+// files whose stages are known, and one of each stage for a pair. False (the message printed)
+// when a file cannot be read.
+bool checkArgs(CompileArgs& a) {
+  if (a.files.empty() || a.files.size() > 2)
+    throw UsageError("give one shader, or a vertex and a fragment shader to link (got " + std::to_string(a.files.size()) +
+                     " files)");
+  if (!a.stageName.empty()) {
+    a.stage = fe::stageFromName(a.stageName);
+    if (!a.stage) throw UsageError("--stage takes 'vert' or 'frag', not '" + a.stageName + "'");
   }
+  bool readable = true;
+  for (const std::string& path : a.files) {
+    std::optional<std::string> text = readFile(path);
+    if (!text) std::fprintf(stderr, "%s: error: cannot read the file (does it exist, and may you read it?)\n", path.c_str());
+    readable = readable && text;
+    a.texts.push_back(text.value_or(""));
+  }
+  if (!readable) return false;
+  for (size_t i = 0; i < a.files.size(); ++i)
+    if (!stageFor(a, i))
+      throw UsageError(a.files[i] + ": cannot tell the shader stage: the file name does not say (.vert .vs / .frag .fs), "
+                       "and the code uses nothing only one stage has (gl_Position, gl_FragColor, ...); use --stage vert "
+                       "or --stage frag");
+  if (a.files.size() == 2 && *stageFor(a, 0) == *stageFor(a, 1))
+    throw UsageError("'" + a.files[0] + "' and '" + a.files[1] + "' are both " + fe::stageName(*stageFor(a, 0)) +
+                     " shaders; give one vertex and one fragment shader");
+  return true;
+}
+
+// One file compiled as pipette render would: a fragment shader given alone is what render draws
+// on a full-screen quad, so a Shadertoy one gets the same wrapper, and its messages the
+// student's line numbers.
+bool compileOne(const CompileArgs& a, size_t index, fe::CompiledShader& out) {
   fe::CompileOptions options;
   options.optimize = a.optimize;
-  out = fe::compileShader({path, *text, *stageFor(a, index)}, options);
+  fe::ShaderSource source{a.files[index], a.texts[index], *stageFor(a, index)};
+  bool alone = a.files.size() == 1 && source.stage == fe::ShaderStage::Fragment;
+  pl::WrappedFragmentShader wrapped = alone ? pl::wrapFragmentShader(source)
+                                                 : pl::WrappedFragmentShader{source, false, 0, 0, source.text};
+  out = fe::compileShader(wrapped.source, options);
+  pl::mapDiagnosticsToStudent(wrapped, out.diagnostics);
   std::fputs(fe::formatDiagnostics(out.diagnostics).c_str(), stderr);
   return out.ok;
 }
@@ -94,7 +117,7 @@ void printLinks(const fe::LinkResult& link) {
 }
 
 int runCompile(CompileArgs& a) {
-  checkArgs(a);
+  if (!checkArgs(a)) return 1;
   std::vector<fe::CompiledShader> shaders(a.files.size());
   bool ok = true;
   for (size_t i = 0; i < a.files.size(); ++i) ok = compileOne(a, i, shaders[i]) && ok;

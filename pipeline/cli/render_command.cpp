@@ -3,6 +3,7 @@
 // with textures bound to samplers by name or by position; writes the image and any teaching
 // views asked for. Diagnostics go to stderr, the names of the files written to stdout; exit 1
 // on any error, 2 on a bad command line.
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cstdio>
@@ -12,10 +13,12 @@
 #include <tuple>
 #include <vector>
 
+#include "frontend/closest_name.hpp"
 #include "frontend/shader_source.hpp"
 #include "pipeline/assets/image_io.hpp"
 #include "pipeline/cli/commands.hpp"
 #include "pipeline/scene/demo.hpp"
+#include "pipeline/scene/picture_warnings.hpp"
 #include "pipeline/scene/scene_file.hpp"
 #include "pipeline/scene/scene_presets.hpp"
 #include "pipeline/scene/scene_renderer.hpp"
@@ -43,12 +46,13 @@ struct RenderArgs {
   std::vector<std::string> positional;  // shaders or a scene, images and a mesh, as given
   std::string output, depthPath, wireframePath, overdrawPath, meshName;
   std::string sizeText, timeText, mouseText, threadsText, filter, wrap;
-  std::vector<std::string> setTexts, textureArgs;
+  std::vector<std::string> setTexts, bindTexts, textureArgs;
   bool optimize = false, listUniforms = false;
   // Checked:
   std::vector<std::string> files, images;  // shader or scene files; positional images
   std::optional<std::pair<uint32_t, uint32_t>> size;
   std::vector<pl::UniformSetting> sets;
+  std::vector<pl::UniformBind> binds;
   std::optional<float> time;
   std::optional<glm::vec2> mouse;
   unsigned threads = 0;
@@ -75,6 +79,21 @@ pl::UniformSetting parseSet(const std::string& text) {
     rest = rest.substr(comma + 1);
   }
   return s;
+}
+
+// "uMyMVP=uModelViewProjection": a name pipette does not know, given a built-in's value.
+pl::UniformBind parseBind(const std::string& text) {
+  size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+    throw UsageError("--bind takes NAME=BUILTIN, like --bind uMyMVP=uModelViewProjection (got '" + text + "')");
+  pl::UniformBind b{text.substr(0, eq), text.substr(eq + 1), "--bind " + text};
+  if (!pl::builtinUniformValue(b.builtin, pl::FrameUniforms{})) {
+    std::string closest = fe::closestName(b.builtin, pl::builtinUniformNames());
+    throw UsageError("--bind " + text + ": '" + b.builtin + "' is not a value pipette render feeds" +
+                     (closest.empty() ? "" : "; did you mean '" + closest + "'?") +
+                     " (`pipette render --list-uniforms` lists them)");
+  }
+  return b;
 }
 
 std::pair<uint32_t, uint32_t> parseSize(const std::string& text) {
@@ -105,6 +124,7 @@ bool isImageFile(const std::string& path) {
 // a .obj is the mesh (glslViewer's convention), the rest are shaders or a scene file.
 void checkArgs(RenderArgs& a) {
   for (const std::string& text : a.setTexts) a.sets.push_back(parseSet(text));
+  for (const std::string& text : a.bindTexts) a.binds.push_back(parseBind(text));
   if (!a.sizeText.empty()) a.size = parseSize(a.sizeText);
   if (!a.mouseText.empty()) a.mouse = parseMouse(a.mouseText);
   double seconds = 0;
@@ -192,13 +212,17 @@ void listUniforms() {
   for (const auto& docs : {pl::builtinUniformDocs(), pl::legacyUniformDocs()})
     for (const pl::BuiltinUniformDoc& d : docs)
       std::printf("  %s\n      %s: %s\n", d.names.c_str(), d.type.c_str(), d.value.c_str());
+  std::printf("\nA uniform of another name takes any of these values with --bind NAME=BUILTIN\n"
+              "(--bind uMyMVP=uModelViewProjection).\n");
   std::printf("\nVertex inputs fed from the mesh, by name (any of the prefixes a, a_, in, in_, i, v, attr,\n"
               "vertex, or none) or else by an explicit layout(location = N):\n"
               "  0 position (aPosition, a_position, inPosition, position, aPos, gl_Vertex)\n"
               "  1 normal   (aNormal, a_normal, normal, gl_Normal)\n"
               "  2 colour   (aColor, a_color, aColour, color, gl_Color)\n"
               "  3 texcoord (aTexCoord, a_texcoord, aUV, uv, texcoord, gl_MultiTexCoord0)\n"
-              "  4 tangent  (aTangent, a_tangent; xyz and handedness in w)\n");
+              "  4 tangent  (aTangent, a_tangent; xyz and handedness in w)\n"
+              "  bitangent  (aBitangent, a_bitangent, aBinormal, bitangent; by name only):\n"
+              "             w * cross(normal, tangent.xyz), w the tangent's handedness\n");
 }
 
 bool isSceneFile(const std::string& path) { return path.ends_with(".toml"); }
@@ -235,6 +259,29 @@ std::optional<pl::Scene> buildScene(const RenderArgs& a) {
   if (a.time) scene.time = *a.time;
   if (a.mouse) scene.mouse = *a.mouse;
   return scene;
+}
+
+// The `pipette debug` command line that renders what this command renders (pipette debug takes
+// what render takes), for the hint that names a pixel to debug.
+std::string debugCommandFor(const RenderArgs& a) {
+  auto quoted = [](const std::string& word) {
+    return word.find_first_of(" \t'\"$") == std::string::npos ? word : "'" + word + "'";
+  };
+  std::string command = "pipette debug";
+  for (const std::string& p : a.positional) command += " " + quoted(p);
+  auto option = [&](const char* name, const std::string& value) {
+    if (!value.empty()) command += std::string(" ") + name + " " + quoted(value);
+  };
+  option("--mesh", a.meshName == "" || std::find(a.positional.begin(), a.positional.end(), a.meshName) != a.positional.end()
+                       ? std::string()
+                       : a.meshName);
+  option("--size", a.sizeText);
+  option("--time", a.timeText);
+  option("--mouse", a.mouseText);
+  for (const std::string& t : a.setTexts) option("--set", t);
+  for (const std::string& t : a.bindTexts) option("--bind", t);
+  for (const std::string& t : a.textureArgs) option("--texture", t);
+  return command;
 }
 
 bool writeImages(const RenderArgs& a, const std::string& output, const pl::SceneImages& images, double seconds) {
@@ -275,6 +322,7 @@ int runRender(RenderArgs& a) {
   options.threads = a.threads;
   options.optimize = a.optimize;
   options.overrides = a.sets;
+  options.binds = a.binds;
   options.wireframe = !a.wireframePath.empty();
   options.overdraw = !a.overdrawPath.empty();
   pl::SceneRenderer renderer(std::move(*scene), options);
@@ -287,6 +335,9 @@ int runRender(RenderArgs& a) {
   auto start = std::chrono::steady_clock::now();
   if (!renderer.render(images, error)) return std::fprintf(stderr, "%s\n", error.c_str()), 1;
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::fputs(fe::formatDiagnostics(pl::pictureWarnings(renderer.drawnObjects(images), images.image->height(),
+                                                       debugCommandFor(a))).c_str(),
+             stderr);
   std::string output = !a.output.empty() ? a.output : a.files.empty() ? "pipette-demo.png" : "pipette-render.png";
   return writeImages(a, output, images, seconds) ? 0 : 1;
 }
@@ -308,6 +359,11 @@ Command addRenderCommand(CLI::App& app) {
   c->add_option("--size", a->sizeText, "image size in pixels (default 800x600; the demo 1200x400)")->type_name("WxH");
   c->add_option("--set", a->setTexts, "set a uniform (repeatable; matrices column by column; true/false)")
       ->type_name("NAME=V[,V...]")
+      ->allow_extra_args(false);
+  c->add_option("--bind", a->bindTexts,
+                "give uniform NAME the value pipette feeds BUILTIN (repeatable), like\n--bind uMyMVP=uModelViewProjection "
+                "(--list-uniforms lists the built-ins)")
+      ->type_name("NAME=BUILTIN")
       ->allow_extra_args(false);
   c->add_option("--texture", a->textureArgs,
                 "bind a PNG/JPEG (or checkerboard, rgbw, uv) to sampler NAME (repeatable;\nNAME[i] for an array "

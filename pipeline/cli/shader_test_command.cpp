@@ -87,12 +87,23 @@ void dumpImage(const Options& o, const std::string& path, const st::TestResult& 
 }
 
 void report(const Options& o, const std::string& shown, const st::TestResult& r) {
-  if (r.status == st::TestStatus::Pass && !o.verbose) return;
+  if (r.status == st::TestStatus::Pass && !o.verbose && r.warnings.empty()) return;
   std::printf("%s: %s", st::statusName(r.status), shown.c_str());
-  if (!r.message.empty()) std::printf(": %s", r.message.c_str());
-  std::printf("\n");
-  if (r.status == st::TestStatus::Fail || o.verbose)
+  const bool listFailures = r.status == st::TestStatus::Fail || o.verbose;
+  // The file is named once: a message that names it again ("t.shader_test:12: error: ...") keeps
+  // only its line, and a failure listed below is not repeated on this line.
+  std::string message = r.message;
+  if (message.starts_with(r.path + ":")) {
+    message = message.substr(r.path.size());
+    if (size_t e = message.find(": error: "); e != std::string::npos) message.replace(e, 9, ": ");
+  } else if (!message.empty()) {
+    message = ": " + message;
+  }
+  if (listFailures && !r.failures.empty() && r.message.starts_with(r.failures.front())) message.clear();
+  std::printf("%s\n", message.c_str());
+  if (listFailures)
     for (const std::string& f : r.failures) std::printf("    %s\n", f.c_str());
+  for (const std::string& w : r.warnings) std::printf("    warning: %s\n", w.c_str());
   if (o.verbose && !r.diagnostics.empty()) std::printf("%s", r.diagnostics.c_str());
 }
 

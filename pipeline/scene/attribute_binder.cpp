@@ -7,8 +7,9 @@
 #include <cctype>
 #include <string>
 
-#include "frontend/source_text.hpp"
+#include <glm/geometric.hpp>
 
+#include "frontend/source_text.hpp"
 
 namespace pipette::pipeline {
 
@@ -21,6 +22,7 @@ const char* meshAttributeName(MeshAttribute a) {
     case MeshAttribute::Color: return "colour";
     case MeshAttribute::TexCoord: return "texcoord";
     case MeshAttribute::Tangent: return "tangent";
+    case MeshAttribute::Bitangent: return "bitangent";
     case MeshAttribute::None: break;
   }
   return "none";
@@ -58,8 +60,10 @@ MeshAttribute classify(const std::string& n) {
   for (std::string_view s : {"texcoord", "texcoords", "texcoord0", "uv", "uvs", "uv0", "st", "tex", "texcoordinate",
                              "texturecoord", "texturecoords", "texturecoordinate"})
     if (n == s) return MeshAttribute::TexCoord;
-  for (std::string_view s : {"tangent", "tangents"})
+  for (std::string_view s : {"tangent", "tangents", "vertextangent"})
     if (n == s) return MeshAttribute::Tangent;
+  for (std::string_view s : {"bitangent", "bitangents", "binormal", "binormals", "vertexbitangent", "vertexbinormal"})
+    if (n == s) return MeshAttribute::Bitangent;
   return MeshAttribute::None;
 }
 
@@ -71,13 +75,30 @@ MeshAttribute legacyAttribute(std::string_view spirvName) {
   return MeshAttribute::None;
 }
 
+// The mesh's tangent frame keeps the bitangent implicit (mesh.hpp): B = w * cross(N, T), where
+// the handedness w is -1 where the texture is mirrored. This is the vector LearnOpenGL's
+// aBitangent holds; handing such an input the tangent stream instead would light the surface
+// from a wrong direction with no error anywhere.
+glm::vec3 bitangentOf(const MeshVertex& v) {
+  return v.tangent.w * glm::cross(v.normal, glm::vec3(v.tangent));
+}
+
+int naturalComponents(MeshAttribute a) {
+  return a == MeshAttribute::TexCoord ? 2 : a == MeshAttribute::Color || a == MeshAttribute::Tangent ? 4 : 3;
+}
+
 AttributeStream makeStream(const fe::StageVariable& input, MeshAttribute a, const Mesh& mesh) {
   AttributeStream s;
   s.name = input.name;
   s.location = input.location;
-  s.components = a == MeshAttribute::TexCoord ? 2 : a == MeshAttribute::Color || a == MeshAttribute::Tangent ? 4 : 3;
+  s.components = naturalComponents(a);
   s.floats.reserve(mesh.vertices.size() * s.components);
   for (const MeshVertex& v : mesh.vertices) {
+    if (a == MeshAttribute::Bitangent) {
+      glm::vec3 b = bitangentOf(v);
+      s.floats.insert(s.floats.end(), {b.x, b.y, b.z});
+      continue;
+    }
     const float* p = a == MeshAttribute::Position ? &v.position.x
                      : a == MeshAttribute::Normal ? &v.normal.x
                      : a == MeshAttribute::Color  ? &v.color.x
@@ -119,7 +140,7 @@ std::vector<AttributeStream> bindMeshAttributes(const fe::CompiledShader& vertex
       a = static_cast<MeshAttribute>(input.location);
     if (a == MeshAttribute::None) {
       diagnostics.push_back(unfedWarning(vertexShader, input,
-                                         "name it like aPosition, aNormal, aColor, aTexCoord or aTangent (a_position, "
+                                         "name it like aPosition, aNormal, aColor, aTexCoord, aTangent or aBitangent (a_position, "
                                          "inPosition, position... work too), or give it layout(location = 0..4) for "
                                          "position, normal, colour, texcoord, tangent"));
       continue;

@@ -1,7 +1,8 @@
 // Which mesh stream feeds which vertex shader input: by name first (aPosition, a_position,
 // inPosition, position, vPosition..., legacy gl_Vertex/gl_Normal/gl_Color/gl_MultiTexCoord0),
 // then by an explicit layout(location = 0..4) in the lecture's order (position, normal,
-// colour, texcoord, tangent). Inputs nothing feeds read GL's default (0, 0, 0, 1) and are
+// colour, texcoord, tangent). A bitangent (aBitangent, aBinormal...) is computed from the normal
+// and the tangent as the mesh defines it. Inputs nothing feeds read GL's default (0, 0, 0, 1) and are
 // reported as warnings.
 #pragma once
 #include <string_view>
@@ -14,7 +15,8 @@
 
 namespace pipette::pipeline {
 
-enum class MeshAttribute : uint8_t { Position, Normal, Color, TexCoord, Tangent, None };
+// The first five in the lecture's layout(location) order; Bitangent has no location of its own.
+enum class MeshAttribute : uint8_t { Position, Normal, Color, TexCoord, Tangent, Bitangent, None };
 
 const char* meshAttributeName(MeshAttribute attribute);  // "position", "normal", ...
 

@@ -92,6 +92,9 @@ WrappedFragmentShader wrapFragmentShader(const fe::ShaderSource& source) {
   w.studentLines = int(lines.size());
   if (!isShadertoyShader(source.text)) return w;
   w.shadertoy = true;
+  // Shadertoy runs the code as WebGL 2's GLSL ES 3.00 behind its own `#version 300 es` line,
+  // so a file without a #version is checked under those rules (a student's own #version wins).
+  w.source.versionWhenAbsent = "300 es";
   std::string code = withoutComments(fe::SourceText(source.text).text());
   int after = versionLine(code);  // the prelude goes right after #version (which must be first)
   w.preludeLine = after + 1;

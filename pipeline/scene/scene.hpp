@@ -56,6 +56,14 @@ struct UniformSetting {
   std::string argument;
 };
 
+// --bind NAME=BUILTIN: the uniform NAME gets the value pipette feeds the built-in name BUILTIN
+// (`--bind uMyMVP=uModelViewProjection`).
+struct UniformBind {
+  std::string name;
+  std::string builtin;
+  std::string argument;  // as typed, for messages
+};
+
 // A shader given by path (read from disk) or by text (built-in shaders; `path` then only
 // names it in diagnostics).
 struct ShaderRef {

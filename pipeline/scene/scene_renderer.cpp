@@ -30,6 +30,7 @@ struct SceneRenderer::Prepared {
   std::unique_ptr<ShaderProgram> program;
   Mesh mesh;
   std::unique_ptr<StageUniforms> vertexUniforms, fragmentUniforms;
+  FrameUniforms frame;  // what the built-in values were computed from (--bind reads it too)
   DrawCall call;
   std::set<std::string> boundSamplers;  // display names with a texture
   std::unique_ptr<ShaderProgram> wireProgram;
@@ -38,6 +39,13 @@ struct SceneRenderer::Prepared {
 namespace {
 
 bool isFullscreen(const SceneObject& o) { return o.mesh.shape == "fullscreen"; }
+
+// An error in a command-line argument ("--bind x=y: ...").
+fe::Diagnostic argumentError(const std::string& argument, const std::string& message) {
+  fe::Diagnostic d;
+  d.message = argument + ": " + message;
+  return d;
+}
 
 fe::Diagnostic errorAt(const std::string& file, int line, std::string message) {
   fe::Diagnostic d;
@@ -192,11 +200,11 @@ bool SceneRenderer::prepareObject(const SceneObject& o, std::vector<fe::Diagnost
   p->call.attributes = bindMeshAttributes(p->program->vertexShader, p->mesh, diagnostics);
   p->call.indices = p->mesh.indices;
   p->call.state = drawStateFor(scene_, o);
-  FrameUniforms frame = frameFor(scene_, o, p->call.state.viewport);
+  p->frame = frameFor(scene_, o, p->call.state.viewport);
   p->vertexUniforms = std::make_unique<StageUniforms>(p->program->vertexShader);
   p->fragmentUniforms = std::make_unique<StageUniforms>(p->program->fragmentShader);
-  p->vertexUniforms->feedBuiltins(frame);
-  p->fragmentUniforms->feedBuiltins(frame);
+  p->vertexUniforms->feedBuiltins(p->frame);
+  p->fragmentUniforms->feedBuiltins(p->frame);
   objects_.push_back(std::move(p));
   return true;
 }
@@ -214,6 +222,7 @@ bool SceneRenderer::prepare(std::vector<fe::Diagnostic>& diagnostics) {
     if (r == SettingResult::NotDeclared) diagnostics.push_back(undeclaredUniformError(s, everyStage));
     ok = ok && r == SettingResult::Applied;
   };
+  ok = applyBinds(everyStage, diagnostics) && ok;
   for (const UniformSetting& s : scene_.uniforms) applyEverywhere(s);
   for (auto& p : objects_) {
     StageUniforms* stages[] = {p->vertexUniforms.get(), p->fragmentUniforms.get()};
@@ -236,6 +245,30 @@ bool SceneRenderer::prepare(std::vector<fe::Diagnostic>& diagnostics) {
     diagnostics.insert(diagnostics.end(), warnings.begin(), warnings.end());
     p->call.vertexUniforms = p->vertexUniforms->bindings();
     p->call.fragmentUniforms = p->fragmentUniforms->bindings();
+  }
+  return ok;
+}
+
+// --bind NAME=BUILTIN in every stage that declares NAME, with each object's own built-in
+// values; a name no stage declares is the same error as an undeclared --set.
+bool SceneRenderer::applyBinds(std::span<StageUniforms* const> everyStage, std::vector<fe::Diagnostic>& diagnostics) {
+  bool ok = true;
+  for (const UniformBind& b : options_.binds) {
+    UniformSetting asSetting;
+    asSetting.name = b.name;
+    asSetting.argument = b.argument;
+    bool declared = false;
+    for (auto& p : objects_)
+      for (StageUniforms* stage : {p->vertexUniforms.get(), p->fragmentUniforms.get()}) {
+        if (!stage->has(b.name)) continue;
+        declared = true;
+        std::string error;
+        if (!stage->bind(b, p->frame, error)) {
+          diagnostics.push_back(argumentError(b.argument, error));
+          ok = false;
+        }
+      }
+    if (!declared) diagnostics.push_back(undeclaredUniformError(asSetting, everyStage)), ok = false;
   }
   return ok;
 }
@@ -335,11 +368,8 @@ bool SceneRenderer::render(SceneImages& out, std::string& error) {
   for (auto& p : objects_) {
     DrawResult r = renderer.draw(p->call, fb);
     if (!r.ok) return error = mapRuntimeError(r.error, p->fragment), false;
-    out.stats.verticesShaded += r.stats.verticesShaded;
-    out.stats.primitivesAssembled += r.stats.primitivesAssembled;
-    out.stats.trianglesRasterized += r.stats.trianglesRasterized;
-    out.stats.fragmentsShaded += r.stats.fragmentsShaded;
-    out.stats.fragmentsWritten += r.stats.fragmentsWritten;
+    out.stats.add(r.stats);
+    out.drawStats.push_back(r.stats);
     ++out.draws;
   }
   renderer.setOverdrawCounters(nullptr);
@@ -350,6 +380,15 @@ bool SceneRenderer::render(SceneImages& out, std::string& error) {
     if (out.wireframe) drawObjectLabel(out.wireframe->colorTarget(0), p->call.state, p->object->label);
   }
   return true;
+}
+
+std::vector<DrawnObject> SceneRenderer::drawnObjects(const SceneImages& images) const {
+  std::vector<DrawnObject> out;
+  for (size_t i = 0; i < objects_.size() && i < images.drawStats.size(); ++i) {
+    const Prepared& p = *objects_[i];
+    out.push_back({&p.program->vertexShader, &p.program->fragmentShader, p.call.state.raster.cullMode, images.drawStats[i]});
+  }
+  return out;
 }
 
 namespace {

@@ -6,6 +6,7 @@
 #pragma once
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,9 @@
 #include "pipeline/assets/mesh.hpp"
 #include "pipeline/program.hpp"
 #include "pipeline/renderer.hpp"
+#include "pipeline/scene/picture_warnings.hpp"
 #include "pipeline/scene/scene.hpp"
+#include "pipeline/scene/stage_uniforms.hpp"
 #include "pipeline/scene/texture_binder.hpp"
 
 namespace pipette::pipeline {
@@ -23,6 +26,7 @@ struct SceneRenderOptions {
   unsigned threads = 0;                  // 0: one per hardware thread
   bool optimize = false;                 // spirv-opt before running (keeps the same pixels)
   std::vector<UniformSetting> overrides;  // --set: every object, after the scene's values
+  std::vector<UniformBind> binds;         // --bind: every object, before the scene's values
   bool wireframe = false;                // also draw the edges over a copy of the image
   bool overdraw = false;                 // count shaded fragments per pixel
   bool warnUnfed = true;                 // warn about declared uniforms nothing feeds
@@ -38,6 +42,7 @@ struct SceneImages {
   std::optional<Framebuffer> wireframe;  // the image with edges drawn over it
   std::vector<uint32_t> overdraw;        // width * height counts, bottom row first
   DrawStats stats;                       // summed over the draws
+  std::vector<DrawStats> drawStats;      // per object, in the scene's order
   size_t draws = 0;
 };
 
@@ -54,11 +59,14 @@ class SceneRenderer {
   bool render(SceneImages& out, std::string& error);
 
   const Scene& scene() const { return scene_; }
+  // The draws of `images` (rendered by this renderer) with their shaders, for pictureWarnings.
+  std::vector<DrawnObject> drawnObjects(const SceneImages& images) const;
 
  private:
   struct Prepared;
   bool prepareObject(const SceneObject& object, std::vector<frontend::Diagnostic>& diagnostics);
   bool bindTextures(std::vector<frontend::Diagnostic>& diagnostics);
+  bool applyBinds(std::span<StageUniforms* const> everyStage, std::vector<frontend::Diagnostic>& diagnostics);
   bool drawWireframe(SceneImages& out, Renderer& renderer, std::string& error);
 
   Scene scene_;

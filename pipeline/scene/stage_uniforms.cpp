@@ -77,6 +77,16 @@ bool StageUniforms::apply(const UniformSetting& s, std::string& error) {
   return ok;
 }
 
+bool StageUniforms::bind(const UniformBind& b, const FrameUniforms& frame, std::string& error) {
+  Block* block = nullptr;
+  const fe::UniformVariable* u = findLeaf(b.name, &block);
+  if (!u) return error = "no uniform named '" + b.name + "'", false;
+  if (!feedUniformAs(block->data, *u, b.builtin, frame, error)) return false;
+  fed_.insert(u->displayName);
+  wrongType_.erase(u->displayName);
+  return true;
+}
+
 std::vector<std::string> StageUniforms::names() const {
   std::vector<std::string> out;
   for (const Block& b : blocks_)
@@ -91,19 +101,43 @@ std::vector<UniformBinding> StageUniforms::bindings() const {
   return out;
 }
 
-fe::Diagnostic StageUniforms::declarationWarning(const std::string& displayName, std::string message) const {
+namespace {
+
+// The first line at or after `from` on which `word` appears as a whole word (and, when
+// `alsoWord` is given, that word too); 0 when none does.
+int findDeclaringLine(const fe::SourceText& text, int from, std::string_view word, std::string_view alsoWord, int& column) {
+  for (int line = std::max(from, 1); line <= text.lineCount(); ++line) {
+    std::string_view l = text.line(line);
+    int c = fe::findWordColumn(l, word);
+    if (c > 0 && (alsoWord.empty() || fe::findWordColumn(l, alsoWord) > 0)) return column = c, line;
+  }
+  return 0;
+}
+
+}  // namespace
+
+fe::Diagnostic StageUniforms::declarationWarning(const fe::UniformVariable* u, const std::string& displayName,
+                                                 std::string message) const {
   fe::Diagnostic d;
   d.severity = fe::Severity::Warning;
   d.file = shader_->path;
   d.message = std::move(message);
-  // The first line that declares it: "uniform" and the name (its part before any . or [).
-  std::string word = displayName.substr(0, displayName.find_first_of(".["));
   fe::SourceText text(shader_->sourceText);
-  for (int line = 1; line <= text.lineCount() && d.line == 0; ++line) {
-    std::string_view l = text.line(line);
-    int column = fe::findWordColumn(l, word);
-    if (column > 0 && fe::findWordColumn(l, "uniform") > 0) d.line = line, d.column = column, d.sourceLineText = l;
+  int column = 0, line = 0;
+  if (u && u->blockName != "gl_DefaultUniformBlock" && !u->blockName.empty()) {
+    // A member of `uniform Block { ... }`: the member's line inside the block, whose
+    // declaration may sit below a layout() line; the name without the block's prefix.
+    std::string member = displayName.starts_with(u->blockName + ".") ? displayName.substr(u->blockName.size() + 1) : displayName;
+    member = member.substr(0, member.find_first_of(".["));
+    int blockColumn = 0;
+    int blockLine = findDeclaringLine(text, 1, u->blockName, "uniform", blockColumn);
+    if (!blockLine) blockLine = findDeclaringLine(text, 1, u->blockName, "", blockColumn);
+    if (blockLine) line = findDeclaringLine(text, blockLine, member, "", column);
+  } else {
+    // The first line that declares it: "uniform" and the name (its part before any . or [).
+    line = findDeclaringLine(text, 1, displayName.substr(0, displayName.find_first_of(".[")), "uniform", column);
   }
+  if (line) d.line = line, d.column = column, d.sourceLineText = text.line(line);
   return d;
 }
 
@@ -123,8 +157,9 @@ void StageUniforms::reportUnfed(std::vector<fe::Diagnostic>& diagnostics, std::s
                     "; it stays 0 unless you set it"
               : "uniform '" + n + "' (" + type + ") is not fed by pipette render and stays 0" +
                     (u.used ? "" : " (it is declared but not used)") + "; set it with --set " + n +
-                    "=... or in a scene file (`pipette render --list-uniforms` lists what is fed)";
-      diagnostics.push_back(declarationWarning(n, message));
+                    "=..., give it a built-in value with --bind " + n +
+                    "=BUILTIN, or set it in a scene file (`pipette render --list-uniforms` lists what is fed)";
+      diagnostics.push_back(declarationWarning(&u, n, message));
     }
 }
 
@@ -140,7 +175,7 @@ void StageUniforms::reportSamplers(std::vector<fe::Diagnostic>& diagnostics, std
     if (unbound.empty()) continue;
     std::string which = unbound.size() == 1 ? "'" + unbound[0] + "'" : "'" + s.displayName + "' (" + std::to_string(unbound.size()) + " elements)";
     diagnostics.push_back(declarationWarning(
-        s.displayName, "sampler " + which + " (" + s.typeName + ") has no texture, so every lookup reads (0, 0, 0, 1); bind one with --texture " +
+        nullptr, s.displayName, "sampler " + which + " (" + s.typeName + ") has no texture, so every lookup reads (0, 0, 0, 1); bind one with --texture " +
                            unbound[0] + "=FILE.png (or checkerboard), an image after the shaders (u_tex0, iChannel0, ...), or [textures] in a scene file"));
   }
 }

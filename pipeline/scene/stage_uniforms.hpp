@@ -27,6 +27,9 @@ class StageUniforms {
   // Sets `setting` in the block that declares it; false with a message when the values do
   // not fit (count, or a fraction for an int).
   bool apply(const UniformSetting& setting, std::string& error);
+  // Gives the uniform `bind.name` the built-in value `bind.builtin` (it then counts as fed);
+  // false with a message when it does not fit.
+  bool bind(const UniformBind& bind, const FrameUniforms& frame, std::string& error);
   std::vector<std::string> names() const;  // display names, block by block
   std::vector<UniformBinding> bindings() const;
   // A warning for each declared uniform neither fed nor set, skipping names in `reported`
@@ -43,7 +46,8 @@ class StageUniforms {
     std::vector<frontend::UniformVariable> leaves;
   };
   const frontend::UniformVariable* findLeaf(const std::string& name, Block** block);
-  frontend::Diagnostic declarationWarning(const std::string& displayName, std::string message) const;
+  frontend::Diagnostic declarationWarning(const frontend::UniformVariable* uniform, const std::string& displayName,
+                                          std::string message) const;
 
   const frontend::CompiledShader* shader_;
   std::vector<Block> blocks_;

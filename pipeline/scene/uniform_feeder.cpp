@@ -3,6 +3,7 @@
 // lives in legacy_uniforms.cpp.
 #include "pipeline/scene/uniform_feeder.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <unordered_map>
@@ -79,47 +80,53 @@ BuiltinValue colour(glm::vec3 c) { return vectorValue(glm::vec4(c, 1.0f), 3); }
 
 const std::vector<Entry>& modernTable() {
   static const std::vector<Entry> table = {
-      {{"uModel", "uModelMatrix", "u_model", "u_modelMatrix", "model", "modelMatrix"}, "mat4", "model (object to world)",
+      {{"uModel", "uModelMatrix", "uMMatrix", "u_model", "u_modelMatrix", "u_world", "u_worldMatrix", "model", "modelMatrix"}, "mat4", "model (object to world)",
        [](const FrameUniforms& f) { return matrixValue(f.model); }},
-      {{"uView", "uViewMatrix", "u_view", "u_viewMatrix", "view", "viewMatrix"}, "mat4", "view (world to camera)",
+      {{"uView", "uViewMatrix", "uVMatrix", "u_view", "u_viewMatrix", "view", "viewMatrix"}, "mat4", "view (world to camera)",
        [](const FrameUniforms& f) { return matrixValue(f.view); }},
-      {{"uProjection", "uProjectionMatrix", "uProj", "u_projection", "u_projectionMatrix", "projection",
+      {{"uProjection", "uProjectionMatrix", "uProj", "uPMatrix", "u_projection", "u_projectionMatrix", "projection",
         "projectionMatrix", "proj"}, "mat4", "projection (camera to clip)",
        [](const FrameUniforms& f) { return matrixValue(f.projection); }},
-      {{"uModelView", "uModelViewMatrix", "uMV", "u_modelView", "u_modelViewMatrix", "modelView", "modelViewMatrix"},
+      {{"uModelView", "uModelViewMatrix", "uMV", "uMVMatrix", "u_modelView", "u_worldView", "u_modelViewMatrix", "modelView", "modelViewMatrix"},
        "mat4", "view * model", [](const FrameUniforms& f) { return matrixValue(modelView(f)); }},
-      {{"uViewProjection", "uViewProjectionMatrix", "uVP", "u_viewProjectionMatrix", "viewProjection",
+      {{"uViewProjection", "uViewProjectionMatrix", "uVP", "u_viewProjection", "u_viewProjectionMatrix", "viewProjection",
         "viewProjectionMatrix"}, "mat4", "projection * view",
        [](const FrameUniforms& f) { return matrixValue(f.projection * f.view); }},
       {{"uModelViewProjection", "uModelViewProjectionMatrix", "uMVP", "u_modelViewProjectionMatrix", "u_mvp", "u_MVP",
-        "mvp", "MVP", "modelViewProjection", "modelViewProjectionMatrix"}, "mat4", "projection * view * model",
+        "u_worldViewProjection", "u_matrix", "mvp", "MVP", "modelViewProjection", "modelViewProjectionMatrix"}, "mat4", "projection * view * model",
        [](const FrameUniforms& f) { return matrixValue(f.projection * modelView(f)); }},
-      {{"uNormalMatrix", "u_normalMatrix", "normalMatrix"}, "mat3 or mat4",
+      {{"uNormalMatrix", "uNMatrix", "u_normalMatrix", "normalMatrix"}, "mat3 or mat4",
        "transpose(inverse(view * model)): normals to view space", [](const FrameUniforms& f) { return matrixValue(normalMatrix(f)); }},
-      {{"uModelInverse", "uInverseModel"}, "mat4", "inverse(model)",
+      {{"u_worldInverseTranspose", "uModelInverseTranspose", "uNormalMatrixWorld"}, "mat3 or mat4",
+       "transpose(inverse(model)): normals to world space",
+       [](const FrameUniforms& f) { return matrixValue(glm::transpose(glm::inverse(f.model))); }},
+      {{"uModelInverse", "uInverseModel", "u_worldInverse"}, "mat4", "inverse(model)",
        [](const FrameUniforms& f) { return matrixValue(glm::inverse(f.model)); }},
       {{"uViewInverse", "uInverseView", "u_viewInverse"}, "mat4", "inverse(view)",
        [](const FrameUniforms& f) { return matrixValue(glm::inverse(f.view)); }},
       {{"uProjectionInverse", "uInverseProjection", "u_projectionInverse"}, "mat4", "inverse(projection)",
        [](const FrameUniforms& f) { return matrixValue(glm::inverse(f.projection)); }},
-      {{"uLightDir", "uLightDirection", "u_lightDir", "u_lightDirection", "lightDir", "lightDirection"}, "vec3",
+      {{"uLightDir", "uLightDirection", "u_lightDir", "u_lightDirection", "uLightingDirection", "lightDir",
+        "lightDirection"}, "vec3",
        "unit vector TOWARD light 0, view space", [](const FrameUniforms& f) { return direction(lightDirectionView(f, 0)); }},
-      {{"uLightDirWorld", "uLightDirectionWorld"}, "vec3", "unit vector toward light 0, world space",
+      {{"uLightDirWorld", "uLightDirectionWorld", "u_reverseLightDirection"}, "vec3", "unit vector toward light 0, world space",
        [](const FrameUniforms& f) {
          glm::vec3 d = glm::vec3(glm::inverse(f.view) * glm::vec4(lightDirectionView(f, 0), 0.0f));
          return direction(glm::normalize(d));
        }},
-      {{"uLightPos", "uLightPosition", "u_light", "u_lightPos", "u_lightPosition", "lightPos", "lightPosition"}, "vec3",
+      {{"uLightPos", "uLightPosition", "u_light", "u_lightPos", "u_lightPosition",
+        "u_lightWorldPos", "u_lightWorldPosition", "lightPos", "lightPosition"}, "vec3",
        "light 0's position, world space (directional: 10 units from the camera target toward it)",
        [](const FrameUniforms& f) { return point(lightPositionWorld(f, 0)); }},
-      {{"uLightPosView", "uLightPositionView"}, "vec3", "light 0's position, view space",
+      {{"uLightPosView", "uLightPositionView", "uPointLightingLocation"}, "vec3", "light 0's position, view space",
        [](const FrameUniforms& f) { return point(glm::vec3(f.view * glm::vec4(lightPositionWorld(f, 0), 1.0f))); }},
-      {{"uLightColor", "uLightColour", "u_lightColor", "lightColor", "lightColour"}, "vec3", "light 0's colour",
+      {{"uLightColor", "uLightColour", "u_lightColor", "uDirectionalColor", "uPointLightingColor", "lightColor",
+        "lightColour"}, "vec3", "light 0's colour",
        [](const FrameUniforms& f) { return colour(lightColor(f, 0)); }},
       {{"uAmbient", "uAmbientColor", "uAmbientLight", "u_ambient", "ambient", "ambientColor"}, "vec3",
        "ambient light colour", [](const FrameUniforms& f) { return colour(f.ambient); }},
       {{"uCameraPos", "uCameraPosition", "uEyePos", "uEyePosition", "uEye", "uViewPos", "uViewPosition", "u_camera",
-        "u_cameraPosition", "u_eye", "cameraPos", "cameraPosition", "eyePos", "eyePosition", "viewPos", "viewPosition"},
+        "u_cameraPosition", "u_eye", "u_viewWorldPosition", "cameraPos", "cameraPosition", "eyePos", "eyePosition", "viewPos", "viewPosition"},
        "vec3", "camera position, world space", [](const FrameUniforms& f) { return point(f.cameraPosition); }},
       {{"uObjectColor", "uObjectColour", "uColor", "uColour", "uDiffuseColor", "uAlbedo", "uBaseColor", "u_color",
         "u_objectColor", "objectColor", "objectColour"}, "vec3 or vec4", "the object's colour (alpha 1)",
@@ -163,19 +170,57 @@ const std::unordered_map<std::string_view, const Entry*>& modernIndex() {
   return index;
 }
 
-// "uLights[2].color" -> light 2's colour; arrays of light structs in the usual spellings.
-std::optional<BuiltinValue> lightArrayValue(std::string_view name, const FrameUniforms& f) {
-  size_t open = name.find('['), close = name.find("].");
-  if (open == std::string_view::npos || close == std::string_view::npos || close < open) return std::nullopt;
-  std::string_view base = name.substr(0, open), member = name.substr(close + 2);
-  if (base != "uLights" && base != "u_lights" && base != "lights" && base != "uLight" && base != "light")
-    return std::nullopt;
-  size_t i = 0;
-  auto [end, ec] = std::from_chars(name.data() + open + 1, name.data() + close, i);
-  if (ec != std::errc() || end != name.data() + close) return std::nullopt;
+// The names a light struct (or an array of them) goes by in tutorials: `uniform Light light;`
+// (LearnOpenGL), `uLight`, `uniform PointLight pointLights[4];`, `dirLight`.
+bool isLightStructName(std::string_view base) {
+  static constexpr std::string_view kNames[] = {"uLights", "u_lights", "lights", "uLight", "u_light", "light",
+                                                "uPointLights", "pointLights", "uPointLight", "pointLight",
+                                                "uDirLight", "dirLight", "uDirectionalLight", "directionalLight"};
+  return std::find(std::begin(kNames), std::end(kNames), base) != std::end(kNames);
+}
+
+// Member `member` of light i. Attenuation is GL's default (1, 0, 0: none), as for
+// gl_LightSource, so a point light lights as the README's directional one does.
+std::optional<BuiltinValue> lightMemberValue(std::string_view member, const FrameUniforms& f, size_t i) {
   if (member == "direction" || member == "dir") return direction(lightDirectionView(f, i));
   if (member == "position" || member == "pos") return point(lightPositionWorld(f, i));
-  if (member == "color" || member == "colour" || member == "diffuse") return colour(lightColor(f, i));
+  if (member == "color" || member == "colour" || member == "diffuse" || member == "specular")
+    return colour(lightColor(f, i));
+  if (member == "ambient") return colour(f.ambient);
+  if (member == "constant") return scalarValue(1.0f);
+  if (member == "linear" || member == "quadratic") return scalarValue(0.0f);
+  return std::nullopt;
+}
+
+// LearnOpenGL's `uniform Material material;` with colours (its textured variant's samplers are
+// bound, not fed): the object's colour, a white highlight as gl_FrontMaterial's, the exponent.
+bool isMaterialStructName(std::string_view base) {
+  return base == "material" || base == "uMaterial" || base == "u_material";
+}
+
+std::optional<BuiltinValue> materialMemberValue(std::string_view member, const FrameUniforms& f) {
+  if (member == "ambient" || member == "diffuse" || member == "color" || member == "colour" || member == "albedo")
+    return colour(f.objectColor);
+  if (member == "specular") return colour(glm::vec3(1.0f));
+  if (member == "shininess") return scalarValue(f.shininess);
+  return std::nullopt;
+}
+
+// "uLights[2].color" -> light 2's colour, "light.position" -> light 0's position: a single
+// light struct is light 0.
+std::optional<BuiltinValue> lightStructValue(std::string_view name, const FrameUniforms& f) {
+  size_t dot = name.find('.');
+  if (dot == std::string_view::npos) return std::nullopt;
+  std::string_view base = name.substr(0, dot), member = name.substr(dot + 1);
+  size_t i = 0;
+  if (size_t open = base.find('['); open != std::string_view::npos) {
+    if (base.back() != ']') return std::nullopt;
+    auto [end, ec] = std::from_chars(base.data() + open + 1, base.data() + base.size() - 1, i);
+    if (ec != std::errc() || end != base.data() + base.size() - 1) return std::nullopt;
+    base = base.substr(0, open);
+  }
+  if (isLightStructName(base)) return lightMemberValue(member, f, i);
+  if (i == 0 && name[dot - 1] != ']' && isMaterialStructName(base)) return materialMemberValue(member, f);
   return std::nullopt;
 }
 
@@ -228,7 +273,27 @@ std::optional<BuiltinValue> builtinUniformValue(std::string_view name, const Fra
   auto& index = modernIndex();
   if (auto it = index.find(name); it != index.end()) return it->second->produce(frame);
   if (name.starts_with("gl_")) return legacyUniformValue(name, frame);
-  return lightArrayValue(name, frame);
+  return lightStructValue(name, frame);
+}
+
+bool feedUniformAs(fe::UniformData& data, const fe::UniformVariable& u, std::string_view builtinName,
+                   const FrameUniforms& frame, std::string& error) {
+  std::optional<BuiltinValue> value = builtinUniformValue(builtinName, frame);
+  if (!value) return error = "'" + std::string(builtinName) + "' is not one of the values pipette render feeds", false;
+  std::string expected;
+  std::vector<float> values = fitValue(*value, u, expected);
+  if (!values.empty() && writeFitted(data, u, values)) return true;
+  std::string type = u.typeName + (u.arraySize ? "[" + std::to_string(u.arraySize) + "]" : "");
+  error = "'" + u.displayName + "' is declared " + type + ", and '" + std::string(builtinName) + "' is " + expected;
+  return false;
+}
+
+std::vector<std::string> builtinUniformNames() {
+  std::vector<std::string> names;
+  for (const Entry& e : modernTable())
+    for (std::string_view n : e.names) names.emplace_back(n);
+  for (const char* n : {"light.position", "light.direction", "light.color", "uLights[0].position"}) names.emplace_back(n);
+  return names;
 }
 
 std::vector<BuiltinUniformDoc> builtinUniformDocs() {
@@ -238,8 +303,14 @@ std::vector<BuiltinUniformDoc> builtinUniformDocs() {
     for (std::string_view n : e.names) names += (names.empty() ? "" : ", ") + std::string(n);
     docs.push_back({names, e.type, e.value});
   }
-  docs.push_back({"uLights[i].direction / .dir, .position / .pos, .color / .colour / .diffuse (also u_lights, "
-                  "lights, uLight, light)", "vec3", "light i as above (direction view space, position world space)"});
+  docs.push_back({"uLights[i].direction / .dir, .position / .pos, .color / .colour / .diffuse / .specular, .ambient "
+                  "(also u_lights, lights, pointLights, uPointLights; a single struct uLight, u_light, light, "
+                  "pointLight, dirLight... is light 0)",
+                  "vec3", "light i as above (direction view space, position world space); .ambient the ambient colour"});
+  docs.push_back({"uLights[i].constant, .linear, .quadratic (and the single structs above)", "float",
+                  "1, 0, 0: no attenuation, as GL's default"});
+  docs.push_back({"material.ambient, .diffuse, .color, .specular, .shininess (also uMaterial, u_material)",
+                  "vec3, float", "the object's colour, (1, 1, 1), the Blinn-Phong exponent"});
   return docs;
 }
 

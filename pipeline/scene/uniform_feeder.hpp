@@ -70,6 +70,14 @@ std::optional<BuiltinValue> builtinUniformValue(std::string_view name, const Fra
 FeedReport feedUniforms(frontend::UniformData& data, const std::vector<frontend::UniformVariable>& uniforms,
                         const FrameUniforms& frame);
 
+// Feeds the one uniform `u` the value of the built-in called `builtinName` (--bind NAME=BUILTIN);
+// false with `error` when the name is no built-in or the value does not fit u's type.
+bool feedUniformAs(frontend::UniformData& data, const frontend::UniformVariable& u, std::string_view builtinName,
+                   const FrameUniforms& frame, std::string& error);
+
+// Every name builtinUniformValue knows without an index (for did-you-mean).
+std::vector<std::string> builtinUniformNames();
+
 // The documentation of the table, one row per group of aliases (README, --list-uniforms).
 struct BuiltinUniformDoc {
   std::string names;  // "uModelView, uModelViewMatrix, ..."

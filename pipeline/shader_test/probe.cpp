@@ -76,10 +76,11 @@ std::optional<ProbeFailure> probeRect(const ProbeSpec& p, const Region& r, const
       f.x = r.x + i;
       f.y = r.y + j;
       f.channels = p.channels;
-      f.bytes = true;
+      // Compared as bytes, as piglit's rect probes do, but reported as the file wrote the
+      // expected colour (0 to 1), like every other probe.
       for (int c = 0; c < 4; ++c) {
-        f.expected[size_t(c)] = expected[size_t(c)];
-        f.observed[size_t(c)] = b[size_t(c)];
+        f.expected[size_t(c)] = p.expected[size_t(c)];
+        f.observed[size_t(c)] = b[size_t(c)] / 255.0;
       }
       return f;
     }
@@ -110,25 +111,24 @@ std::optional<ProbeFailure> runDepthProbe(const TestCommand& command, const std:
   f.x = x;
   f.y = y;
   f.channels = 1;
+  f.depth = true;
   f.expected[0] = p.expected[0];
   f.observed[0] = depth;
   return f;
 }
 
 std::string ProbeFailure::format() const {
-  std::string s = "line " + std::to_string(line) + ": probe at (" + std::to_string(x) + ", " + std::to_string(y) +
-                  ") expected";
-  char buffer[32];
-  for (int c = 0; c < channels; ++c) {
-    std::snprintf(buffer, sizeof buffer, bytes ? " %.0f" : " %.4g", expected[size_t(c)]);
-    s += buffer;
-  }
-  s += ", observed";
-  for (int c = 0; c < channels; ++c) {
-    std::snprintf(buffer, sizeof buffer, bytes ? " %.0f" : " %.4g", observed[size_t(c)]);
-    s += buffer;
-  }
-  return s + (bytes ? " (bytes)" : "");
+  auto values = [&](const std::array<double, 4>& v) {
+    std::string s = channels > 1 ? "(" : "";
+    char buffer[32];
+    for (int c = 0; c < channels; ++c) {
+      std::snprintf(buffer, sizeof buffer, "%s%.4g", c ? ", " : "", v[size_t(c)]);
+      s += buffer;
+    }
+    return s + (channels > 1 ? ")" : "");
+  };
+  return "line " + std::to_string(line) + ": probe " + (depth ? "depth " : "") + "at (" + std::to_string(x) + ", " +
+         std::to_string(y) + "): expected " + values(expected) + ", observed " + values(observed);
 }
 
 }  // namespace pipette::shader_test

@@ -15,7 +15,7 @@ struct ProbeFailure {
   int line = 0;
   int x = 0, y = 0;
   int channels = 4;
-  bool bytes = false;  // rect probe: values are 0..255
+  bool depth = false;  // probe depth: one value, the depth
   std::array<double, 4> expected{}, observed{};
   std::string format() const;
 };

@@ -1,5 +1,6 @@
 // Values are parsed as shader_runner parses them: floats with strtod (0x... is a float's bit
-// pattern), ints and uints with strtol/strtoul in base 0, as many as the type has components.
+// pattern), ints and uints with strtol/strtoul in base 0; exactly as many as the type has
+// components (shader_runner reads up to that many and does not check).
 #include "pipeline/shader_test/program_uniforms.hpp"
 
 #include <bit>
@@ -37,29 +38,38 @@ std::optional<UniformType> parseType(const std::string& t) {
   return std::nullopt;
 }
 
-bool parseNumbers(const std::vector<std::string>& words, const UniformType& type, std::vector<float>& f,
-                  std::vector<int32_t>& i) {
-  // Like shader_runner's parse_floats: missing trailing values are not an error (here 0).
-  if (words.empty()) return false;
-  for (int k = 0; k < type.count; ++k) {
-    if (size_t(k) >= words.size()) {
-      if (type.kind == ValueKind::Float) f.push_back(0.0f);
-      else i.push_back(0);
-      continue;
-    }
-    const char* s = words[size_t(k)].c_str();
+// Exactly as many values as the type has components: a missing one would silently be 0 (or,
+// in shader_runner, whatever its array held), and an extra one was meant for something else.
+std::optional<std::string> parseNumbers(const TestCommand& c, const UniformType& type, std::vector<float>& f,
+                                        std::vector<int32_t>& i) {
+  const std::vector<std::string>& words = c.valueWords;
+  if (words.size() != size_t(type.count)) return uniformCountError(c);
+  for (const std::string& word : words) {
+    const char* s = word.c_str();
     char* end = nullptr;
     if (type.kind == ValueKind::Float && (std::strncmp(s, "0x", 2) == 0 || std::strncmp(s, "0X", 2) == 0))
       f.push_back(std::bit_cast<float>(static_cast<uint32_t>(std::strtoul(s, &end, 16))));  // bit pattern
     else if (type.kind == ValueKind::Float) f.push_back(std::strtof(s, &end));
     else if (type.kind == ValueKind::Int) i.push_back(static_cast<int32_t>(std::strtoll(s, &end, 0)));
     else i.push_back(static_cast<int32_t>(static_cast<uint32_t>(std::strtoull(s, &end, 0))));
-    if (end == s) return false;
+    if (end == s) return "uniform " + c.typeName + " " + c.name + ": '" + word + "' is not a number";
   }
-  return true;
+  return std::nullopt;
 }
 
 }  // namespace
+
+std::optional<std::string> uniformCountError(const TestCommand& c) {
+  std::optional<int> count = uniformValueCount(c.typeName);
+  if (!count || c.valueWords.size() == size_t(*count)) return std::nullopt;
+  return "uniform " + c.typeName + " " + c.name + " takes " + std::to_string(*count) +
+         (*count == 1 ? " value" : " values") + ", and the line gives " + std::to_string(c.valueWords.size());
+}
+
+std::optional<int> uniformValueCount(const std::string& typeName) {
+  std::optional<UniformType> type = parseType(typeName);
+  return type ? std::optional<int>(type->count) : std::nullopt;
+}
 
 ProgramUniforms::ProgramUniforms(const pipeline::ShaderProgram& program) : program_(program) {
   const frontend::Reflection* stages[2] = {&program.vertexShader.reflection, &program.fragmentShader.reflection};
@@ -97,8 +107,7 @@ std::optional<std::string> ProgramUniforms::set(const TestCommand& c) {
   if (!type) return "unknown uniform type '" + c.typeName + "'";
   std::vector<float> floats;
   std::vector<int32_t> ints;
-  if (!parseNumbers(c.valueWords, *type, floats, ints))
-    return "uniform " + c.typeName + " takes " + std::to_string(type->count) + " value(s)";
+  if (std::optional<std::string> error = parseNumbers(c, *type, floats, ints)) return error;
   const std::string name = isSampler(c.name) || hasUniform(c.name) ? c.name : spirvName(c.name);
   if (type->kind == ValueKind::Int && type->count == 1 && isSampler(name)) {
     samplerUnits_[name] = ints[0];

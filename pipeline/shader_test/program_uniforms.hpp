@@ -15,6 +15,13 @@
 
 namespace pipette::shader_test {
 
+// The number of values a `uniform TYPE ...` line must give ("vec3" 3, "mat2x3" 6), or nullopt for
+// a type name shader_runner does not know.
+std::optional<int> uniformValueCount(const std::string& typeName);
+// The error for a `uniform` line `c` whose count of values is not the type's; nullopt when it is
+// (or the type is unknown, which setting it reports).
+std::optional<std::string> uniformCountError(const TestCommand& c);
+
 class ProgramUniforms {
  public:
   explicit ProgramUniforms(const pipeline::ShaderProgram& program);

@@ -142,7 +142,7 @@ std::optional<std::string> unmetRequirement(const ShaderTestFile& file) {
   for (const UnsupportedSection& s : file.unsupportedSections)
     return "line " + std::to_string(s.line) + ": [" + s.name +
            "]: Pipette runs GLSL vertex and fragment shaders only (no geometry, tessellation or compute "
-           "stages, ARB assembly programs, SPIR-V or shader files)";
+           "stages, ARB assembly programs or SPIR-V)";
   return std::nullopt;
 }
 

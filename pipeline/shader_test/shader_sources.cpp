@@ -74,11 +74,11 @@ StageSource buildStage(const ShaderTestFile& file, ShaderSection::Stage stage, f
     bool first = out.source.text.empty();
     if (first && text.find("#version ") == std::string::npos) {
       out.source.text += versionLine(file);  // shader_runner's, named after the section header
-      out.spans.push_back({unitLine++, section.firstLine - 1});
+      out.spans.push_back({unitLine++, section.firstLine - 1, {}});
     } else if (!first) {
       text = withoutVersion(text);
     }
-    out.spans.push_back({unitLine, section.passthrough ? section.firstLine - 1 : section.firstLine});
+    out.spans.push_back({unitLine, section.passthrough ? section.firstLine - 1 : section.firstLine, section.sourceFile});
     if (!text.empty() && text.back() != '\n') text += '\n';
     out.source.text += text;
     unitLine += countLines(text);
@@ -94,6 +94,13 @@ int StageSource::fileLineOf(int unitLine) const {
     if (s.unitLine <= unitLine) best = &s;
   if (!best) return 0;
   return best->fileLine == 0 ? 0 : best->fileLine + (unitLine - best->unitLine);
+}
+
+const std::string& StageSource::fileOf(int unitLine, const std::string& testPath) const {
+  const Span* best = nullptr;
+  for (const Span& s : spans)
+    if (s.unitLine <= unitLine) best = &s;
+  return best && !best->file.empty() ? best->file : testPath;
 }
 
 ProgramSources assembleSources(const ShaderTestFile& file) {
@@ -118,7 +125,7 @@ void mapDiagnostics(const StageSource& stage, const std::string& testPath,
     d.file = stage.generated ? testPath + " (Pipette's fixed-function " +
                                    (stage.source.stage == frontend::ShaderStage::Vertex ? "vertex" : "fragment") +
                                    " shader)"
-                             : testPath;
+                             : stage.fileOf(d.line, testPath);
     if (!stage.generated && d.line > 0) d.line = stage.fileLineOf(d.line);
   }
 }

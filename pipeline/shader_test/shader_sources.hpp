@@ -19,9 +19,11 @@ struct StageSource {
   struct Span {
     int unitLine = 1;
     int fileLine = 0;
+    std::string file;  // a [... shader file]'s file; empty: the .shader_test itself
   };
   std::vector<Span> spans;
   int fileLineOf(int unitLine) const;
+  const std::string& fileOf(int unitLine, const std::string& testPath) const;
 };
 
 struct ProgramSources {

@@ -1,6 +1,8 @@
 // Section splitting and [require] / [vertex data] parsing of piglit .shader_test files.
 #include "pipeline/shader_test/shader_test_file.hpp"
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -99,6 +101,25 @@ std::optional<std::string> parseVertexRow(const std::string& content, std::vecto
   return std::nullopt;
 }
 
+// [vertex shader file] names a file beside the test. The name must stay inside the test's
+// folder (no absolute path, no ..), so a test cannot show another file's lines in its messages.
+std::optional<std::string> readSectionFile(const std::string& testPath, const std::string& name, std::string& text) {
+  std::filesystem::path relative(name);
+  if (relative.is_absolute() || std::any_of(relative.begin(), relative.end(), [](const auto& p) { return p == ".."; }))
+    return "the shader file '" + name + "' must be a path inside the test's folder (no absolute path, no ..)";
+  std::filesystem::path full = std::filesystem::path(testPath).parent_path() / relative;
+  std::ifstream in(full, std::ios::binary);
+  if (!in) return "cannot read the shader file '" + full.string() + "' (named relative to the test's folder)";
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  text = buffer.str();
+  return std::nullopt;
+}
+
+ShaderSection::Stage stageOfSection(const std::string& name) {
+  return name.starts_with("fragment") ? ShaderSection::Stage::Fragment : ShaderSection::Stage::Vertex;
+}
+
 }  // namespace
 
 int ShaderTestFile::glslVersion() const {
@@ -129,12 +150,13 @@ ParseResult parseShaderTest(const std::string& path, const std::string& text) {
   ShaderTestFile file;
   file.path = path;
   ParseResult result;
-  enum class Section { None, Require, Shader, VertexData, Test, Ignored } section = Section::None;
+  enum class Section { None, Require, Shader, ShaderFile, VertexData, Test, Ignored } section = Section::None;
   std::istringstream in(text);
   std::string raw;
   int number = 0;
   ShaderSection* shader = nullptr;
   bool headerSeen = false;
+  int fileSectionLine = 0;  // the [... shader file] header whose file name is still to come
   auto fail = [&](int line, std::string message) {
     result.error = ParseError{path, line, std::move(message)};
     return result;
@@ -145,6 +167,7 @@ ParseResult parseShaderTest(const std::string& path, const std::string& text) {
     std::string line = trim(raw);
     if (!line.empty() && line.front() == '[' && line.back() == ']') {
       std::string name = line.substr(1, line.size() - 2);
+      if (fileSectionLine) return fail(fileSectionLine, "[" + file.shaders.back().kind + "] names no file");
       shader = nullptr;
       if (name == "require") section = Section::Require;
       else if (name == "test") { section = Section::Test; file.testSectionLine = number; }
@@ -158,6 +181,13 @@ ParseResult parseShaderTest(const std::string& path, const std::string& text) {
         s.passthrough = name == "vertex shader passthrough";
         file.shaders.push_back(s);
         shader = &file.shaders.back();
+      } else if (name == "vertex shader file" || name == "fragment shader file") {
+        section = Section::ShaderFile;
+        ShaderSection s;
+        s.kind = name;
+        s.stage = stageOfSection(name);
+        file.shaders.push_back(s);
+        fileSectionLine = number;
       } else if (name.ends_with(" spirv")) {
         section = Section::Ignored;  // the SPIR-V alternative to GLSL sections (shader_runner -spirv)
       } else if (name.find("shader") != std::string::npos || name.find("program") != std::string::npos ||
@@ -173,6 +203,16 @@ ParseResult parseShaderTest(const std::string& path, const std::string& text) {
       case Section::Shader:
         shader->source += raw + "\n";
         break;
+      case Section::ShaderFile: {
+        if (line.empty() || line[0] == '#') break;
+        if (!fileSectionLine) return fail(number, "[" + file.shaders.back().kind + "] takes one file name");
+        ShaderSection& s = file.shaders.back();
+        if (auto e = readSectionFile(path, line, s.source)) return fail(number, *e);
+        s.sourceFile = (std::filesystem::path(path).parent_path() / line).string();
+        s.firstLine = 1;
+        fileSectionLine = 0;
+        break;
+      }
       case Section::Require:
         if (line.empty() || line[0] == '#') break;
         if (auto r = parseRequirement(line, number)) file.requirements.push_back(*r);
@@ -208,6 +248,7 @@ ParseResult parseShaderTest(const std::string& path, const std::string& text) {
         break;
     }
   }
+  if (fileSectionLine) return fail(fileSectionLine, "[" + file.shaders.back().kind + "] names no file");
   result.file = std::move(file);
   return result;
 }

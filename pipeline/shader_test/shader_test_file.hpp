@@ -29,6 +29,9 @@ struct ShaderSection {
   std::string source;
   int firstLine = 0;       // file line of the first source line
   bool passthrough = false;
+  // [vertex shader file] / [fragment shader file]: the file the source was read from (relative
+  // to the test's folder, as older piglit did), whose line 1 is firstLine; empty for inline text.
+  std::string sourceFile;
 };
 
 struct VertexColumn {
@@ -44,8 +47,8 @@ struct VertexData {
   int line = 0;
 };
 
-// A section Pipette cannot run ([geometry shader], [compute shader], [vertex program],
-// [vertex shader file], ...): the file is skipped, naming it.
+// A section Pipette cannot run ([geometry shader], [compute shader], [vertex program], ...):
+// the file is skipped, naming it.
 struct UnsupportedSection {
   std::string name;
   int line = 0;

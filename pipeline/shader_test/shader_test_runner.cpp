@@ -24,8 +24,23 @@ const char* statusName(TestStatus status) {
 
 namespace {
 
+// Whether any [test] command checks a result: a probe, or `link success` / `link error`.
+bool checksSomething(const ShaderTestFile& file) {
+  for (const TestCommand& c : file.commands)
+    if (c.kind == CommandKind::Probe || c.kind == CommandKind::LinkSuccess || c.kind == CommandKind::LinkError)
+      return true;
+  return false;
+}
+
 void runParsed(const ShaderTestFile& file, const RunOptions& options, TestResult& result) {
   // (Denormals are flushed while shaders run by interp::Batch itself, as on GPUs.)
+  if (file.shaders.empty() && file.commands.empty() && file.unsupportedSections.empty()) {
+    // An empty file (or one with only [require]) would pass having run nothing, and an
+    // autograder would count that as success.
+    result.status = TestStatus::Error;
+    result.message = "nothing to run: no [vertex shader] or [fragment shader] section and no [test] commands";
+    return;
+  }
   if (std::optional<std::string> reason = unmetRequirement(file)) {
     result.status = TestStatus::Skip;
     result.message = *reason;
@@ -34,6 +49,12 @@ void runParsed(const ShaderTestFile& file, const RunOptions& options, TestResult
   TestRun run(file, options, result);
   if (run.buildProgram()) run.runCommands();
   run.finish();
+  // piglit passes a file whose [test] draws but checks nothing (it tests that nothing
+  // crashes); say so, since a pass then means only that the shaders built and ran.
+  if (result.status == TestStatus::Pass && !checksSomething(file))
+    result.warnings.push_back(
+        "nothing in [test] checks the result (no probe, no 'link success' or 'link error'): it passes because the "
+        "shaders compile, link and run");
 }
 
 }  // namespace

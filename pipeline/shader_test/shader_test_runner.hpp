@@ -22,6 +22,7 @@ struct TestResult {
   std::string message;                 // skip reason, error text, or the first failure
   std::vector<std::string> failures;   // every failed probe and failing command, with its line
   std::string diagnostics;             // compiler/linker output (errors and warnings)
+  std::vector<std::string> warnings;   // about the test itself (one that checks nothing)
   double seconds = 0;
   std::shared_ptr<pipeline::Framebuffer> framebuffer;  // the final image, when asked for
 };

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <string_view>
 
+#include "pipeline/shader_test/program_uniforms.hpp"
+
 namespace pipette::shader_test {
 
 namespace {
@@ -155,7 +157,8 @@ Result parseUniform(const Line& l, TestCommand* c) {
   c->typeName = l.w[1];
   c->name = l.w[2];
   c->valueWords = l.from(3);
-  return std::nullopt;
+  // A wrong count is the file's mistake, reported with its line before anything runs.
+  return uniformCountError(*c);
 }
 
 // clear | clear color r g b a | clear depth d

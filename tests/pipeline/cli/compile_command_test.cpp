@@ -49,7 +49,7 @@ TEST(CompileCommand, DisasmAndReflect) {
 // A stage the file name does not tell and no --stage is a mistake on the command line (exit 2).
 TEST(CompileCommand, StageFromOptionOrExtension) {
   std::string glsl = writeTemp("shader.glsl", "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n");
-  expectUsageError("compile " + glsl, "shader.glsl: cannot tell the shader stage from the file name; use --stage vert or --stage frag");
+  expectUsageError("compile " + glsl, "shader.glsl: cannot tell the shader stage: the file name does not say");
   EXPECT_EQ(run(glsl + " --stage frag").status, 0);
   EXPECT_EQ(run(glsl + " --stage=frag --optimize").status, 0);
   expectUsageError("compile " + glsl + " --stage geometry", "pipette compile: --stage takes 'vert' or 'frag', not 'geometry'");

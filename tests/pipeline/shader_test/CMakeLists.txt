@@ -1,7 +1,7 @@
 # The piglit .shader_test runner: parsing (every command, with lines) and runs of the cases in
 # cases/ (pass, fail, skip, error).
 pipette_add_test(shader_test_tests
-  SOURCES shader_test_file_test.cpp shader_test_runner_test.cpp
+  SOURCES shader_test_file_test.cpp shader_test_runner_test.cpp shader_test_format_test.cpp
   LIBS pipette_shader_test)
 
 # The piglit conformance run: every file of ../shared/conformance/piglit-suiteA.txt against

@@ -26,7 +26,7 @@ TEST(ShaderTestRunner, FailedProbeNamesItsLineExpectedAndObserved) {
   TestResult r = runShaderTestFile(casePath("fail-probe"));
   ASSERT_EQ(r.status, TestStatus::Fail);
   ASSERT_EQ(r.failures.size(), 1u);
-  EXPECT_EQ(r.failures[0], "line 21: probe at (5, 5) expected 1 0 0 1, observed 0 1 0 1");
+  EXPECT_EQ(r.failures[0], "line 21: probe at (5, 5): expected (1, 0, 0, 1), observed (0, 1, 0, 1)");
 }
 
 TEST(ShaderTestRunner, UnmetRequirementSkipsWithTheReason) {
