@@ -7,14 +7,17 @@
 #include <cctype>
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <tuple>
 #include <vector>
 
 #include "frontend/closest_name.hpp"
 #include "frontend/shader_source.hpp"
+#include "frontend/stage_from_text.hpp"
 #include "pipeline/assets/image_io.hpp"
 #include "pipeline/cli/commands.hpp"
 #include "pipeline/scene/demo.hpp"
@@ -227,6 +230,16 @@ void listUniforms() {
 
 bool isSceneFile(const std::string& path) { return path.ends_with(".toml"); }
 
+// A shader file's stage from its extension, else from what its code uses (a .glsl file); a file
+// that cannot be read says nothing here (reading it later reports that).
+std::optional<fe::ShaderStage> stageOfFile(const std::string& path) {
+  if (auto s = fe::stageFromPath(path)) return s;
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return fe::stageFromText(text.str());
+}
+
 // The scene the files name, with the command line's size, time and mouse applied; nothing
 // (the message printed) when a scene file is wrong.
 std::optional<pl::Scene> buildScene(const RenderArgs& a) {
@@ -246,12 +259,11 @@ std::optional<pl::Scene> buildScene(const RenderArgs& a) {
       return std::nullopt;
     }
   } else if (a.files.size() == 1) {
-    if (fe::stageFromPath(a.files[0]) == fe::ShaderStage::Vertex)
+    if (stageOfFile(a.files[0]) == fe::ShaderStage::Vertex)
       throw UsageError("'" + a.files[0] + "' is a vertex shader; give a fragment shader too (VERT FRAG)");
     scene = pl::makeFragmentOnlyScene(a.files[0]);
   } else {
-    if (fe::stageFromPath(a.files[0]) == fe::ShaderStage::Fragment &&
-        fe::stageFromPath(a.files[1]) == fe::ShaderStage::Vertex)
+    if (stageOfFile(a.files[0]) == fe::ShaderStage::Fragment && stageOfFile(a.files[1]) == fe::ShaderStage::Vertex)
       throw UsageError("give the vertex shader first: pipette render " + a.files[1] + " " + a.files[0]);
     scene = pl::makeShaderPairScene(a.files[0], a.files[1], *mesh);
   }

@@ -60,6 +60,9 @@ TEST(CompileFragmentOnly, BookOfShadersAndGlslExtensions) {
                                             "void main() { v = aPosition; gl_Position = vec4(aPosition, 1.0); }\n");
   std::string fs = writeTemp("pair_f.glsl", "varying vec3 v;\nvoid main() { gl_FragColor = vec4(v, 1.0); }\n");
   EXPECT_EQ(runPipette("compile " + fs + " " + vs).status, 0);
+  // pipette render tells .glsl stages the same way.
+  expectUsageError("render " + writeTemp("vertex2.glsl", vertex), "is a vertex shader; give a fragment shader too");
+  expectUsageError("render " + fs + " " + vs, "give the vertex shader first");
 }
 
 TEST(CompileFragmentOnly, StageIsAskedForOnlyWhenTheCodeCannotTell) {
