@@ -40,10 +40,13 @@ int differingPixels(const pl::PngImage& a, const pl::PngImage& b) {
   return n;
 }
 
+// Pixels the object covers: those that differ from the background (the top-left corner, which
+// the default camera leaves empty).
 int litPixels(const pl::PngImage& image) {
+  const glm::vec3 background = pixel(image, 0, 0);
   int n = 0;
   for (uint32_t y = 0; y < image.height; ++y)
-    for (uint32_t x = 0; x < image.width; ++x) n += luminance(pixel(image, x, y)) > 8.0f;
+    for (uint32_t x = 0; x < image.width; ++x) n += glm::length(pixel(image, x, y) - background) > 6.0f;
   return n;
 }
 

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/matrix.hpp>
 
 #include "frontend/glsl_compiler.hpp"
 #include "frontend/uniform_data.hpp"
@@ -184,6 +185,43 @@ TEST(UniformFeeder, LightArraysAndCount) {
   EXPECT_FALSE(builtinUniformValue("uSomethingElse", f));
 }
 
+// `uniform Light light;` is light 0; its members are the loose names' values.
+TEST(UniformFeeder, SingleLightAndMaterialStructs) {
+  FrameUniforms f = sampleFrame();
+  for (const char* base : {"light", "uLight", "u_light", "pointLight", "dirLight"}) {
+    std::string b = base;
+    auto position = builtinUniformValue(b + ".position", f);
+    ASSERT_TRUE(position) << base;
+    EXPECT_EQ(position->vector, builtinUniformValue("uLightPos", f)->vector) << base;
+    EXPECT_EQ(builtinUniformValue(b + ".diffuse", f)->vector, builtinUniformValue("uLightColor", f)->vector) << base;
+    EXPECT_EQ(builtinUniformValue(b + ".specular", f)->vector, builtinUniformValue("uLightColor", f)->vector) << base;
+    EXPECT_EQ(builtinUniformValue(b + ".ambient", f)->vector, builtinUniformValue("uAmbient", f)->vector) << base;
+    EXPECT_EQ(builtinUniformValue(b + ".direction", f)->vector, builtinUniformValue("uLightDir", f)->vector) << base;
+    EXPECT_EQ(builtinUniformValue(b + ".constant", f)->scalar, 1.0f) << base;
+    EXPECT_EQ(builtinUniformValue(b + ".quadratic", f)->scalar, 0.0f) << base;
+  }
+  EXPECT_EQ(builtinUniformValue("material.diffuse", f)->vector, builtinUniformValue("uObjectColor", f)->vector);
+  EXPECT_EQ(builtinUniformValue("material.shininess", f)->scalar, f.shininess);
+  EXPECT_FALSE(builtinUniformValue("material[0].shininess", f));
+  EXPECT_FALSE(builtinUniformValue("light.radius", f));
+  EXPECT_FALSE(builtinUniformValue("torch.position", f));
+}
+
+TEST(UniformFeeder, WebGlTutorialMatrixNames) {
+  FrameUniforms f = sampleFrame();
+  auto same = [&](const char* name, const char* as) {
+    auto a = builtinUniformValue(name, f), b = builtinUniformValue(as, f);
+    ASSERT_TRUE(a) << name;
+    EXPECT_EQ(a->matrix, b->matrix) << name;
+  };
+  same("uMVMatrix", "uModelView");
+  same("uPMatrix", "uProjection");
+  same("uNMatrix", "uNormalMatrix");
+  same("u_worldViewProjection", "uModelViewProjection");
+  same("u_world", "uModel");
+  EXPECT_EQ(builtinUniformValue("u_worldInverseTranspose", f)->matrix, glm::transpose(glm::inverse(f.model)));
+}
+
 TEST(AttributeNames, EveryConvention) {
   for (const char* n : {"aPosition", "a_position", "inPosition", "in_position", "position", "aPos", "vPosition",
                         "vertexPosition", "pipette_Vertex"})
@@ -196,6 +234,8 @@ TEST(AttributeNames, EveryConvention) {
                         "pipette_MultiTexCoord0"})
     EXPECT_EQ(attributeForName(n), MeshAttribute::TexCoord) << n;
   EXPECT_EQ(attributeForName("aTangent"), MeshAttribute::Tangent);
+  for (const char* n : {"aBitangent", "a_bitangent", "bitangent", "aBinormal", "inBinormal", "vertexBitangent"})
+    EXPECT_EQ(attributeForName(n), MeshAttribute::Bitangent) << n;
   for (const char* n : {"aWeight", "a", "foo", "pipette_MultiTexCoord1"})
     EXPECT_EQ(attributeForName(n), MeshAttribute::None) << n;
 }
