@@ -34,7 +34,7 @@ constexpr const char* kDescription =
 struct Options {
   std::vector<std::string> files, lists;
   std::string jobsText, piglitRoot, results, dumpDir, expect;
-  bool verbose = false;
+  bool verbose = false, allowUnchecked = false;
   unsigned jobs = 0;
 };
 
@@ -116,6 +116,7 @@ std::vector<st::TestResult> runFiles(const Options& o) {
   std::mutex printMutex;
   st::RunOptions runOptions;
   runOptions.keepFramebuffer = !o.dumpDir.empty();
+  runOptions.allowUnchecked = o.allowUnchecked;
   auto worker = [&]() {
     for (size_t i; (i = next++) < o.files.size();) {
       st::TestResult r = st::runShaderTestFile(resolve(o, o.files[i]), runOptions);
@@ -195,6 +196,9 @@ Command addShaderTestCommand(CLI::App& app) {
                 "unexpected results, passes too")
       ->type_name("FILE");
   c->add_flag("-v,--verbose", o->verbose, "print every result and the compiler output of failures");
+  c->add_flag("--allow-unchecked", o->allowUnchecked,
+              "pass a file whose [test] checks nothing (no probe, no link success/error),\nwith a warning, as "
+              "piglit does (default: an error)");
   return {c, [o] { return runShaderTest(*o); }};
 }
 

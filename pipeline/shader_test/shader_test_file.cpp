@@ -116,8 +116,16 @@ std::optional<std::string> readSectionFile(const std::string& testPath, const st
   return std::nullopt;
 }
 
-ShaderSection::Stage stageOfSection(const std::string& name) {
-  return name.starts_with("fragment") ? ShaderSection::Stage::Fragment : ShaderSection::Stage::Vertex;
+// A [vertex shader], [fragment shader], [vertex shader passthrough] or [... shader file] section;
+// the source (or the file name) comes on the lines after the header at `number`.
+ShaderSection& addShaderSection(ShaderTestFile& file, const std::string& name, int number) {
+  ShaderSection s;
+  s.kind = name;
+  s.firstLine = number + 1;
+  s.stage = name.starts_with("fragment") ? ShaderSection::Stage::Fragment : ShaderSection::Stage::Vertex;
+  s.passthrough = name == "vertex shader passthrough";
+  file.shaders.push_back(s);
+  return file.shaders.back();
 }
 
 }  // namespace
@@ -174,19 +182,10 @@ ParseResult parseShaderTest(const std::string& path, const std::string& text) {
       else if (name == "vertex data") { section = Section::VertexData; file.vertexData = VertexData{}; file.vertexData->line = number; headerSeen = false; }
       else if (name == "vertex shader" || name == "fragment shader" || name == "vertex shader passthrough") {
         section = Section::Shader;
-        ShaderSection s;
-        s.kind = name;
-        s.firstLine = number + 1;
-        s.stage = name == "fragment shader" ? ShaderSection::Stage::Fragment : ShaderSection::Stage::Vertex;
-        s.passthrough = name == "vertex shader passthrough";
-        file.shaders.push_back(s);
-        shader = &file.shaders.back();
+        shader = &addShaderSection(file, name, number);
       } else if (name == "vertex shader file" || name == "fragment shader file") {
         section = Section::ShaderFile;
-        ShaderSection s;
-        s.kind = name;
-        s.stage = stageOfSection(name);
-        file.shaders.push_back(s);
+        addShaderSection(file, name, number);
         fileSectionLine = number;
       } else if (name.ends_with(" spirv")) {
         section = Section::Ignored;  // the SPIR-V alternative to GLSL sections (shader_runner -spirv)

@@ -46,15 +46,20 @@ void runParsed(const ShaderTestFile& file, const RunOptions& options, TestResult
     result.message = *reason;
     return;
   }
+  // A file whose [test] checks nothing would pass whatever the shaders draw. piglit passes it
+  // (its "does not crash" tests); here that takes --allow-unchecked, and comes with a warning.
+  // (A compile error still says what it is.)
   TestRun run(file, options, result);
   if (run.buildProgram()) run.runCommands();
   run.finish();
-  // piglit passes a file whose [test] draws but checks nothing (it tests that nothing
-  // crashes); say so, since a pass then means only that the shaders built and ran.
-  if (result.status == TestStatus::Pass && !checksSomething(file))
-    result.warnings.push_back(
-        "nothing in [test] checks the result (no probe, no 'link success' or 'link error'): it passes because the "
-        "shaders compile, link and run");
+  if (result.status != TestStatus::Pass || checksSomething(file)) return;
+  const std::string unchecked = "nothing in [test] checks the result (no probe, no 'link success' or 'link error')";
+  if (options.allowUnchecked) {
+    result.warnings.push_back(unchecked + ": it passes because the shaders compile, link and run");
+  } else {
+    result.status = TestStatus::Error;
+    result.message = unchecked + ", so it would pass whatever the shaders draw (--allow-unchecked passes it, as piglit does)";
+  }
 }
 
 }  // namespace

@@ -31,6 +31,10 @@ struct RunOptions {
   bool keepFramebuffer = false;
   // Per shader invocation; piglit's shaders are small, and a runaway loop must end quickly.
   uint64_t instructionBudget = 250'000;
+  // piglit's semantics for a file whose [test] checks nothing (no probe, no link success/error):
+  // a pass with a warning, as piglit's own "does not crash" tests need. Otherwise (the default,
+  // which an autograder relies on) such a file is an error.
+  bool allowUnchecked = false;
 };
 
 TestResult runShaderTestFile(const std::string& path, const RunOptions& options = {});

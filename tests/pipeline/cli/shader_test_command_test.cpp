@@ -1,6 +1,6 @@
 // `pipette shader-test` as an instructor runs it: a failed file names itself once, with every
 // failed probe in the file's form under it; a malformed line is an error naming file and line
-// once; a file that checks nothing passes with a warning; the docs' worked example passes.
+// once; a file that checks nothing fails (passes with --allow-unchecked); the docs' example passes.
 #include <gtest/gtest.h>
 
 #include "tests/pipeline/helpers/pipette_cli.hpp"
@@ -38,16 +38,20 @@ TEST(ShaderTestCommand, MalformedUniformLineIsAnErrorNamingFileAndLineOnce) {
   EXPECT_EQ(occurrences(r.out, path), 1u) << r.out;
 }
 
-TEST(ShaderTestCommand, EmptyFileFailsAndUncheckedFileWarns) {
+TEST(ShaderTestCommand, EmptyAndUncheckedFilesFail) {
   std::string empty = writeTemp("empty.shader_test", "");
   CliRun e = runPipette("shader-test " + empty);
   EXPECT_EQ(e.status, 1);
   EXPECT_NE(e.out.find("error: " + empty + ": nothing to run"), std::string::npos) << e.out;
   std::string unchecked = writeTemp("unchecked.shader_test", kTest + "uniform vec4 tint 0 1 0 1\ndraw rect -1 -1 2 2\n");
   CliRun u = runPipette("shader-test " + unchecked);
-  EXPECT_EQ(u.status, 0);
-  EXPECT_NE(u.out.find("pass: " + unchecked + "\n    warning: nothing in [test] checks the result"), std::string::npos)
-      << u.out;
+  EXPECT_EQ(u.status, 1);
+  EXPECT_NE(u.out.find("error: " + unchecked + ": nothing in [test] checks the result"), std::string::npos) << u.out;
+  CliRun piglit = runPipette("shader-test --allow-unchecked " + unchecked);
+  EXPECT_EQ(piglit.status, 0);
+  EXPECT_NE(piglit.out.find("pass: " + unchecked + "\n    warning: nothing in [test] checks the result"),
+            std::string::npos)
+      << piglit.out;
 }
 
 TEST(ShaderTestCommand, WorkedExampleOfTheDocsPasses) {

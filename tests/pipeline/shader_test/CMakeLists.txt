@@ -12,7 +12,7 @@ find_path(PIGLIT_ROOT tests/spec/glsl-1.10/execution
   PATHS /usr/lib/x86_64-linux-gnu/piglit /usr/lib/piglit /usr/local/lib/piglit NO_DEFAULT_PATH)
 if(EXISTS ${PIGLIT_SUITE_A} AND PIGLIT_ROOT)
   add_test(NAME piglit_suiteA
-    COMMAND pipette shader-test --jobs 2 --list ${PIGLIT_SUITE_A} --piglit-root ${PIGLIT_ROOT}
+    COMMAND pipette shader-test --jobs 2 --allow-unchecked --list ${PIGLIT_SUITE_A} --piglit-root ${PIGLIT_ROOT}
             --expect ${CMAKE_SOURCE_DIR}/tests/conformance/piglit-suiteA-expectations.txt
             --results ${CMAKE_CURRENT_BINARY_DIR}/piglit-suiteA-results.tsv)
   set_tests_properties(piglit_suiteA PROPERTIES TIMEOUT 1200 LABELS conformance)

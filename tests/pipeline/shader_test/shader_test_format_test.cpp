@@ -59,16 +59,23 @@ TEST(ShaderTestFormat, ShaderFileThatCannotBeReadIsAnErrorWithItsLine) {
       << outside.message;
 }
 
-TEST(ShaderTestFormat, EmptyFileIsAnErrorAndOneThatChecksNothingWarns) {
+TEST(ShaderTestFormat, EmptyFileAndOneThatChecksNothingAreErrors) {
   for (const char* text : {"", "# only a comment\n", "[require]\nGLSL >= 1.10\n"}) {
     TestResult r = runShaderTestText("empty.shader_test", text);
     EXPECT_EQ(r.status, TestStatus::Error) << text;
     EXPECT_NE(r.message.find("nothing to run"), std::string::npos) << r.message;
   }
-  TestResult unchecked = runShaderTestText("draws.shader_test", kGreenTest + "uniform vec4 tint 0 1 0 1\ndraw rect -1 -1 2 2\n");
-  EXPECT_EQ(unchecked.status, TestStatus::Pass) << unchecked.message;
-  ASSERT_EQ(unchecked.warnings.size(), 1u);
-  EXPECT_NE(unchecked.warnings[0].find("nothing in [test] checks the result"), std::string::npos);
+  // A file that draws but checks nothing is an error; with piglit's semantics, a pass and a warning.
+  const std::string drawsOnly = kGreenTest + "uniform vec4 tint 0 1 0 1\ndraw rect -1 -1 2 2\n";
+  TestResult unchecked = runShaderTestText("draws.shader_test", drawsOnly);
+  EXPECT_EQ(unchecked.status, TestStatus::Error);
+  EXPECT_NE(unchecked.message.find("nothing in [test] checks the result"), std::string::npos) << unchecked.message;
+  RunOptions piglit;
+  piglit.allowUnchecked = true;
+  TestResult allowed = runShaderTestText("draws.shader_test", drawsOnly, piglit);
+  EXPECT_EQ(allowed.status, TestStatus::Pass) << allowed.message;
+  ASSERT_EQ(allowed.warnings.size(), 1u);
+  EXPECT_NE(allowed.warnings[0].find("nothing in [test] checks the result"), std::string::npos);
   TestResult checked = runShaderTestText("link.shader_test", kGreenTest + "link success\n");
   EXPECT_TRUE(checked.warnings.empty());
 }
