@@ -3,6 +3,7 @@
 // with textures bound to samplers by name or by position; writes the image and any teaching
 // views asked for. Diagnostics go to stderr, the names of the files written to stdout; exit 1
 // on any error, 2 on a bad command line.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -13,6 +14,7 @@
 #include "pipeline/assets/image_io.hpp"
 #include "pipeline/cli/commands.hpp"
 #include "pipeline/cli/render_options.hpp"
+#include "pipeline/scene/picture_warnings.hpp"
 #include "pipeline/scene/scene_renderer.hpp"
 #include "pipeline/scene/teaching_views.hpp"
 #include "pipeline/scene/uniform_feeder.hpp"
@@ -45,13 +47,40 @@ void listUniforms() {
   for (const auto& docs : {pl::builtinUniformDocs(), pl::legacyUniformDocs()})
     for (const pl::BuiltinUniformDoc& d : docs)
       std::printf("  %s\n      %s: %s\n", d.names.c_str(), d.type.c_str(), d.value.c_str());
+  std::printf("\nA uniform of another name takes any of these values with --bind NAME=BUILTIN\n"
+              "(--bind uMyMVP=uModelViewProjection).\n");
   std::printf("\nVertex inputs fed from the mesh, by name (any of the prefixes a, a_, in, in_, i, v, attr,\n"
               "vertex, or none) or else by an explicit layout(location = N):\n"
               "  0 position (aPosition, a_position, inPosition, position, aPos, gl_Vertex)\n"
               "  1 normal   (aNormal, a_normal, normal, gl_Normal)\n"
               "  2 colour   (aColor, a_color, aColour, color, gl_Color)\n"
               "  3 texcoord (aTexCoord, a_texcoord, aUV, uv, texcoord, gl_MultiTexCoord0)\n"
-              "  4 tangent  (aTangent, a_tangent; xyz and handedness in w)\n");
+              "  4 tangent  (aTangent, a_tangent; xyz and handedness in w)\n"
+              "  bitangent  (aBitangent, a_bitangent, aBinormal, bitangent; by name only):\n"
+              "             w * cross(normal, tangent.xyz), w the tangent's handedness\n");
+}
+
+// The `pipette debug` command line that renders what this command renders (pipette debug takes
+// what render takes), for the hint that names a pixel to debug.
+std::string debugCommandFor(const RenderArgs& a) {
+  auto quoted = [](const std::string& word) {
+    return word.find_first_of(" \t'\"$") == std::string::npos ? word : "'" + word + "'";
+  };
+  std::string command = "pipette debug";
+  for (const std::string& p : a.positional) command += " " + quoted(p);
+  auto option = [&](const char* name, const std::string& value) {
+    if (!value.empty()) command += std::string(" ") + name + " " + quoted(value);
+  };
+  option("--mesh", a.meshName == "" || std::find(a.positional.begin(), a.positional.end(), a.meshName) != a.positional.end()
+                       ? std::string()
+                       : a.meshName);
+  option("--size", a.sizeText);
+  option("--time", a.timeText);
+  option("--mouse", a.mouseText);
+  for (const std::string& t : a.setTexts) option("--set", t);
+  for (const std::string& t : a.bindTexts) option("--bind", t);
+  for (const std::string& t : a.textureArgs) option("--texture", t);
+  return command;
 }
 
 bool writeImages(const RenderArgs& a, const std::string& output, const pl::SceneImages& images, double seconds) {
@@ -101,6 +130,9 @@ int runRender(RenderArgs& a) {
   auto start = std::chrono::steady_clock::now();
   if (!renderer.render(images, error)) return std::fprintf(stderr, "%s\n", error.c_str()), 1;
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::fputs(fe::formatDiagnostics(pl::pictureWarnings(renderer.drawnObjects(images), images.image->height(),
+                                                       debugCommandFor(a))).c_str(),
+             stderr);
   std::string output = !a.output.empty() ? a.output : a.files.empty() ? "pipette-demo.png" : "pipette-render.png";
   return writeImages(a, output, images, seconds) ? 0 : 1;
 }

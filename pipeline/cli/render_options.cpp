@@ -4,9 +4,13 @@
 
 #include <cctype>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <tuple>
 
+#include "frontend/closest_name.hpp"
 #include "frontend/shader_source.hpp"
+#include "frontend/stage_from_text.hpp"
 #include "pipeline/cli/commands.hpp"
 #include "pipeline/scene/demo.hpp"
 #include "pipeline/scene/scene_file.hpp"
@@ -40,6 +44,31 @@ pl::UniformSetting parseSet(const std::string& text) {
     rest = rest.substr(comma + 1);
   }
   return s;
+}
+
+// "uMyMVP=uModelViewProjection": a name pipette does not know, given a built-in's value.
+pl::UniformBind parseBind(const std::string& text) {
+  size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+    throw UsageError("--bind takes NAME=BUILTIN, like --bind uMyMVP=uModelViewProjection (got '" + text + "')");
+  pl::UniformBind b{text.substr(0, eq), text.substr(eq + 1), "--bind " + text};
+  if (!pl::builtinUniformValue(b.builtin, pl::FrameUniforms{})) {
+    std::string closest = fe::closestName(b.builtin, pl::builtinUniformNames());
+    throw UsageError("--bind " + text + ": '" + b.builtin + "' is not a value pipette render feeds" +
+                     (closest.empty() ? "" : "; did you mean '" + closest + "'?") +
+                     " (`pipette render --list-uniforms` lists them)");
+  }
+  return b;
+}
+
+// A shader file's stage from its extension, else from what its code uses (a .glsl file); a file
+// that cannot be read says nothing here (reading it later reports that).
+std::optional<fe::ShaderStage> stageOfFile(const std::string& path) {
+  if (auto s = fe::stageFromPath(path)) return s;
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return fe::stageFromText(text.str());
 }
 
 std::pair<uint32_t, uint32_t> parseSize(const std::string& text) {
@@ -98,6 +127,7 @@ bool isSceneFile(const std::string& path) { return path.ends_with(".toml"); }
 // a .obj is the mesh (glslViewer's convention), the rest are shaders or a scene file.
 void checkRenderInputs(RenderInputs& a) {
   for (const std::string& text : a.setTexts) a.sets.push_back(parseSet(text));
+  for (const std::string& text : a.bindTexts) a.binds.push_back(parseBind(text));
   if (!a.sizeText.empty()) a.size = parseSize(a.sizeText);
   if (!a.mouseText.empty()) a.mouse = parseMouse(a.mouseText);
   double seconds = 0;
@@ -176,12 +206,11 @@ std::optional<pl::Scene> buildScene(const RenderInputs& a, std::string* error) {
       return std::nullopt;
     }
   } else if (a.files.size() == 1) {
-    if (fe::stageFromPath(a.files[0]) == fe::ShaderStage::Vertex)
+    if (stageOfFile(a.files[0]) == fe::ShaderStage::Vertex)
       throw UsageError("'" + a.files[0] + "' is a vertex shader; give a fragment shader too (VERT FRAG)");
     scene = pl::makeFragmentOnlyScene(a.files[0]);
   } else {
-    if (fe::stageFromPath(a.files[0]) == fe::ShaderStage::Fragment &&
-        fe::stageFromPath(a.files[1]) == fe::ShaderStage::Vertex)
+    if (stageOfFile(a.files[0]) == fe::ShaderStage::Fragment && stageOfFile(a.files[1]) == fe::ShaderStage::Vertex)
       throw UsageError("give the vertex shader first: pipette " + a.command + " " + a.files[1] + " " + a.files[0]);
     scene = pl::makeShaderPairScene(a.files[0], a.files[1], *mesh);
   }
@@ -196,6 +225,7 @@ pl::SceneRenderOptions renderOptionsFor(const RenderInputs& a) {
   options.textures = buildTextureSpecs(a);
   options.threads = a.threads;
   options.overrides = a.sets;
+  options.binds = a.binds;
   return options;
 }
 
@@ -210,6 +240,11 @@ void addRenderInputOptions(CLI::App& command, RenderInputs& inputs) {
   c->add_option("--size", a->sizeText, "image size in pixels (default 800x600; the demo 1200x400)")->type_name("WxH");
   c->add_option("--set", a->setTexts, "set a uniform (repeatable; matrices column by column; true/false)")
       ->type_name("NAME=V[,V...]")
+      ->allow_extra_args(false);
+  c->add_option("--bind", a->bindTexts,
+                "give uniform NAME the value pipette feeds BUILTIN (repeatable), like\n--bind uMyMVP=uModelViewProjection "
+                "(--list-uniforms lists the built-ins)")
+      ->type_name("NAME=BUILTIN")
       ->allow_extra_args(false);
   c->add_option("--texture", a->textureArgs,
                 "bind a PNG/JPEG (or checkerboard, rgbw, uv) to sampler NAME (repeatable;\nNAME[i] for an array "

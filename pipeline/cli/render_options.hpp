@@ -1,5 +1,5 @@
 // The options `pipette render` and `pipette debug` share: the shader or scene files with their
-// positional images and mesh, --mesh, --size, --set, --texture, --filter, --wrap, --time,
+// positional images and mesh, --mesh, --size, --set, --bind, --texture, --filter, --wrap, --time,
 // --mouse and --threads; their checking; and the Scene and SceneRenderOptions they make. So
 // debugging takes exactly what rendering takes.
 #pragma once
@@ -22,11 +22,12 @@ struct RenderInputs {
   std::string command = "render";       // the command's name, for messages ("debug")
   std::vector<std::string> positional;  // shaders or a scene, images and a mesh, as given
   std::string meshName, sizeText, timeText, mouseText, threadsText, filter, wrap;
-  std::vector<std::string> setTexts, textureArgs;
+  std::vector<std::string> setTexts, bindTexts, textureArgs;
   // Checked:
   std::vector<std::string> files, images;  // shader or scene files; positional images
   std::optional<std::pair<uint32_t, uint32_t>> size;
   std::vector<pipeline::UniformSetting> sets;
+  std::vector<pipeline::UniformBind> binds;
   std::optional<float> time;
   std::optional<glm::vec2> mouse;
   unsigned threads = 0;
@@ -34,7 +35,7 @@ struct RenderInputs {
 
 // The positional FILE option (first, as render lists it).
 void addRenderFileOption(CLI::App& command, RenderInputs& inputs);
-// --mesh, --size, --set, --texture, --filter, --wrap, --time, --mouse, --threads, in that order.
+// --mesh, --size, --set, --bind, --texture, --filter, --wrap, --time, --mouse, --threads, in that order.
 void addRenderInputOptions(CLI::App& command, RenderInputs& inputs);
 
 // Checks the values and sorts the positional files (images bind samplers in order, a .obj is
@@ -46,7 +47,7 @@ std::vector<pipeline::TextureSpec> buildTextureSpecs(const RenderInputs& inputs)
 // applied; nullopt when a scene file is wrong: its message (file:line) goes to `error` when
 // given, else to stderr. Throws UsageError for files that do not go together.
 std::optional<pipeline::Scene> buildScene(const RenderInputs& inputs, std::string* error = nullptr);
-// threads, --set and the textures as SceneRenderOptions (the rest left at their defaults).
+// threads, --set, --bind and the textures as SceneRenderOptions (the rest left at their defaults).
 pipeline::SceneRenderOptions renderOptionsFor(const RenderInputs& inputs);
 
 bool isSceneFile(const std::string& path);

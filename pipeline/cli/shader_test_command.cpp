@@ -34,7 +34,7 @@ constexpr const char* kDescription =
 struct Options {
   std::vector<std::string> files, lists;
   std::string jobsText, piglitRoot, results, dumpDir, expect;
-  bool verbose = false;
+  bool verbose = false, allowUnchecked = false;
   unsigned jobs = 0;
 };
 
@@ -87,12 +87,23 @@ void dumpImage(const Options& o, const std::string& path, const st::TestResult& 
 }
 
 void report(const Options& o, const std::string& shown, const st::TestResult& r) {
-  if (r.status == st::TestStatus::Pass && !o.verbose) return;
+  if (r.status == st::TestStatus::Pass && !o.verbose && r.warnings.empty()) return;
   std::printf("%s: %s", st::statusName(r.status), shown.c_str());
-  if (!r.message.empty()) std::printf(": %s", r.message.c_str());
-  std::printf("\n");
-  if (r.status == st::TestStatus::Fail || o.verbose)
+  const bool listFailures = r.status == st::TestStatus::Fail || o.verbose;
+  // The file is named once: a message that names it again ("t.shader_test:12: error: ...") keeps
+  // only its line, and a failure listed below is not repeated on this line.
+  std::string message = r.message;
+  if (message.starts_with(r.path + ":")) {
+    message = message.substr(r.path.size());
+    if (size_t e = message.find(": error: "); e != std::string::npos) message.replace(e, 9, ": ");
+  } else if (!message.empty()) {
+    message = ": " + message;
+  }
+  if (listFailures && !r.failures.empty() && r.message.starts_with(r.failures.front())) message.clear();
+  std::printf("%s\n", message.c_str());
+  if (listFailures)
     for (const std::string& f : r.failures) std::printf("    %s\n", f.c_str());
+  for (const std::string& w : r.warnings) std::printf("    warning: %s\n", w.c_str());
   if (o.verbose && !r.diagnostics.empty()) std::printf("%s", r.diagnostics.c_str());
 }
 
@@ -105,6 +116,7 @@ std::vector<st::TestResult> runFiles(const Options& o) {
   std::mutex printMutex;
   st::RunOptions runOptions;
   runOptions.keepFramebuffer = !o.dumpDir.empty();
+  runOptions.allowUnchecked = o.allowUnchecked;
   auto worker = [&]() {
     for (size_t i; (i = next++) < o.files.size();) {
       st::TestResult r = st::runShaderTestFile(resolve(o, o.files[i]), runOptions);
@@ -184,6 +196,9 @@ Command addShaderTestCommand(CLI::App& app) {
                 "unexpected results, passes too")
       ->type_name("FILE");
   c->add_flag("-v,--verbose", o->verbose, "print every result and the compiler output of failures");
+  c->add_flag("--allow-unchecked", o->allowUnchecked,
+              "pass a file whose [test] checks nothing (no probe, no link success/error),\nwith a warning, as "
+              "piglit does (default: an error)");
   return {c, [o] { return runShaderTest(*o); }};
 }
 

@@ -24,16 +24,42 @@ const char* statusName(TestStatus status) {
 
 namespace {
 
+// Whether any [test] command checks a result: a probe, or `link success` / `link error`.
+bool checksSomething(const ShaderTestFile& file) {
+  for (const TestCommand& c : file.commands)
+    if (c.kind == CommandKind::Probe || c.kind == CommandKind::LinkSuccess || c.kind == CommandKind::LinkError)
+      return true;
+  return false;
+}
+
 void runParsed(const ShaderTestFile& file, const RunOptions& options, TestResult& result) {
   // (Denormals are flushed while shaders run by interp::Batch itself, as on GPUs.)
+  if (file.shaders.empty() && file.commands.empty() && file.unsupportedSections.empty()) {
+    // An empty file (or one with only [require]) would pass having run nothing, and an
+    // autograder would count that as success.
+    result.status = TestStatus::Error;
+    result.message = "nothing to run: no [vertex shader] or [fragment shader] section and no [test] commands";
+    return;
+  }
   if (std::optional<std::string> reason = unmetRequirement(file)) {
     result.status = TestStatus::Skip;
     result.message = *reason;
     return;
   }
+  // A file whose [test] checks nothing would pass whatever the shaders draw. piglit passes it
+  // (its "does not crash" tests); here that takes --allow-unchecked, and comes with a warning.
+  // (A compile error still says what it is.)
   TestRun run(file, options, result);
   if (run.buildProgram()) run.runCommands();
   run.finish();
+  if (result.status != TestStatus::Pass || checksSomething(file)) return;
+  const std::string unchecked = "nothing in [test] checks the result (no probe, no 'link success' or 'link error')";
+  if (options.allowUnchecked) {
+    result.warnings.push_back(unchecked + ": it passes because the shaders compile, link and run");
+  } else {
+    result.status = TestStatus::Error;
+    result.message = unchecked + ", so it would pass whatever the shaders draw (--allow-unchecked passes it, as piglit does)";
+  }
 }
 
 }  // namespace

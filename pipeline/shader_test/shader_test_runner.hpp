@@ -24,6 +24,7 @@ struct TestResult {
   std::string message;                 // skip reason, error text, or the first failure
   std::vector<std::string> failures;   // every failed probe and failing command, with its line
   std::string diagnostics;             // compiler/linker output (errors and warnings)
+  std::vector<std::string> warnings;   // about the test itself (one that checks nothing)
   double seconds = 0;
   std::shared_ptr<pipeline::Framebuffer> framebuffer;  // the final image, when asked for
   std::shared_ptr<const pipeline::ShaderProgram> program;  // the linked program, when asked for
@@ -36,6 +37,10 @@ struct RunOptions {
   bool keepProgram = false;
   // A debug run (draw_capture.hpp): every draw command reports to it. Null: none.
   pipeline::DrawCapture* capture = nullptr;
+  // piglit's semantics for a file whose [test] checks nothing (no probe, no link success/error):
+  // a pass with a warning, as piglit's own "does not crash" tests need. Otherwise (the default,
+  // which an autograder relies on) such a file is an error.
+  bool allowUnchecked = false;
 };
 
 TestResult runShaderTestFile(const std::string& path, const RunOptions& options = {});
