@@ -31,6 +31,31 @@ if(PIPETTE_AVX2)
   add_compile_options(-mavx2 -mfma)
 endif()
 
+# Sanitized builds, each configured in its own folder. PIPETTE_SANITIZE: AddressSanitizer and
+# UndefinedBehaviorSanitizer over everything, stopping at the first report (build-asan,
+# scripts/test-sanitizers.sh). PIPETTE_FUZZ (clang): the same plus libFuzzer's coverage
+# instrumentation, and the fuzz targets of tests/fuzz (build-fuzz, scripts/fuzz.sh).
+option(PIPETTE_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
+option(PIPETTE_FUZZ "Build the libFuzzer targets (clang; implies PIPETTE_SANITIZE)" OFF)
+if(PIPETTE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PIPETTE_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  set(PIPETTE_SANITIZE ON)
+  # Sized deallocation is C++14, but clang 14 leaves it off by default (GCC has it on), and
+  # interpreter/cache_line_vector.hpp calls the sized, aligned operator delete.
+  add_compile_options(-fsanitize=fuzzer-no-link -fsized-deallocation)
+endif()
+if(PIPETTE_SANITIZE)
+  set(PIPETTE_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all
+      -fno-omit-frame-pointer)
+  # -O1 and line tables only (-g1): what the sanitizers need for exact stacks, and much quicker to
+  # build and to run under their checks than -O2 with full debug information.
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -g1 -fno-math-errno")
+  add_compile_options(${PIPETTE_SANITIZER_FLAGS})
+  add_link_options(${PIPETTE_SANITIZER_FLAGS})
+endif()
+
 find_package(glslang REQUIRED)
 find_package(SPIRV-Tools REQUIRED)
 find_package(SPIRV-Tools-opt REQUIRED)

@@ -17,6 +17,7 @@ packages=(
   # makes OpenGL::EGL only with libopengl-dev
   libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri
   valgrind  # bench/callgrind_interpreter.sh counts instructions with callgrind
+  clang libclang-rt-dev  # build-fuzz: libFuzzer, AddressSanitizer and UBSan (scripts/fuzz.sh, scripts/test-sanitizers.sh)
   nodejs chromium  # tests/browser: the grader's HTML report loaded in headless Chromium
 )
 

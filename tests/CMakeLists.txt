@@ -14,4 +14,5 @@ endfunction()
 add_subdirectory(interpreter)
 add_subdirectory(frontend)
 add_subdirectory(pipeline)
+add_subdirectory(fuzz)     # the fuzz targets' entries and the replay of their kept inputs
 add_subdirectory(scripts)  # scripts/check-dependencies.sh and its own test
