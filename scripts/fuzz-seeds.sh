@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fills a fuzz target's corpus folder with the repository's own inputs of its kind (called by
 # scripts/fuzz.sh): `scripts/fuzz-seeds.sh TARGET CORPUS_DIR BUILD_DIR`. The SPIR-V seeds are
-# the frontend's output for shaders/ and for a sample of the piglit list (every 25th file, so
+# the frontend's output for shaders/ and for a sample of the piglit list (every 100th file, so
 # that seeding takes a minute, not an hour, under the sanitizers).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -13,7 +13,7 @@ for dir in /usr/lib/x86_64-linux-gnu/piglit /usr/lib/piglit; do
 done
 piglit_sample() {
   [ -n "$piglit_root" ] && [ -f ../shared/conformance/piglit-suiteA.txt ] || return 0
-  awk -v root="$piglit_root" 'NR % 25 == 1 { print root "/" $0 }' ../shared/conformance/piglit-suiteA.txt
+  awk -v root="$piglit_root" 'NR % 100 == 1 { print root "/" $0 }' ../shared/conformance/piglit-suiteA.txt
 }
 repo_files() { git ls-files -- "$@"; }
 

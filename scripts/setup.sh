@@ -17,6 +17,7 @@ packages=(
   # makes OpenGL::EGL only with libopengl-dev
   libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri
   valgrind  # bench/callgrind_interpreter.sh counts instructions with callgrind
+  time  # /usr/bin/time: peak RSS in bench/grade_batch.sh and bench/memory_ceilings.sh
   clang libclang-rt-dev  # build-fuzz: libFuzzer, AddressSanitizer and UBSan (scripts/fuzz.sh, scripts/test-sanitizers.sh)
   nodejs chromium  # tests/browser: the grader's HTML report loaded in headless Chromium
 )

@@ -28,7 +28,6 @@ struct SceneRenderer::Prepared {
   fe::ShaderSource vertexSource;
   WrappedFragmentShader fragment;
   std::unique_ptr<ShaderProgram> program;
-  Mesh mesh;
   std::unique_ptr<StageUniforms> vertexUniforms, fragmentUniforms;
   DrawCall call;
   std::set<std::string> boundSamplers;  // display names with a texture
@@ -180,17 +179,20 @@ bool SceneRenderer::prepareObject(const SceneObject& o, std::vector<fe::Diagnost
   p->object = &o;
   p->program = buildObjectProgram(o, options_, p->vertexSource, p->fragment, diagnostics);
   if (!p->program) return false;
+  // The mesh lives only until its attributes are bound: the draw call keeps the attribute
+  // streams and the indices, so a scene of many large meshes holds each one once, not twice.
+  Mesh mesh;
   try {
-    p->mesh = makeSceneMesh(o.mesh);
+    mesh = makeSceneMesh(o.mesh);
   } catch (const MeshError& e) {
     diagnostics.push_back(errorAt(o.file, o.line, e.what()));
     return false;
   }
   if (o.color)
-    for (MeshVertex& v : p->mesh.vertices) v.color = glm::vec4(*o.color, 1.0f);
+    for (MeshVertex& v : mesh.vertices) v.color = glm::vec4(*o.color, 1.0f);
   p->call.program = p->program.get();
-  p->call.attributes = bindMeshAttributes(p->program->vertexShader, p->mesh, diagnostics);
-  p->call.indices = p->mesh.indices;
+  p->call.attributes = bindMeshAttributes(p->program->vertexShader, mesh, diagnostics);
+  p->call.indices = std::move(mesh.indices);
   p->call.state = drawStateFor(scene_, o);
   FrameUniforms frame = frameFor(scene_, o, p->call.state.viewport);
   p->vertexUniforms = std::make_unique<StageUniforms>(p->program->vertexShader);
@@ -374,7 +376,7 @@ bool SceneRenderer::drawWireframe(SceneImages& out, Renderer& renderer, std::str
     DrawCall lines = p->call;
     lines.program = p->wireProgram.get();
     lines.fragmentUniforms.clear();
-    lines.indices = triangleEdges(p->mesh.indices);
+    lines.indices = triangleEdges(p->call.indices);
     lines.state.topology = PrimitiveTopology::Lines;
     lines.state.raster.cullMode = CullMode::None;
     lines.state.targets[0].blend = BlendState{};
