@@ -16,7 +16,7 @@ JOBS=$(nproc)
 # The ceilings, in MB (docs/performance.md says how they were set).
 CEILING_DRAWS=2048
 CEILING_GRADE=256
-CEILING_PIGLIT=512
+CEILING_PIGLIT=256
 
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
