@@ -31,10 +31,10 @@ if(PIPETTE_AVX2)
   add_compile_options(-mavx2 -mfma)
 endif()
 
-# Sanitized builds, each configured in its own folder. PIPETTE_SANITIZE: AddressSanitizer and
-# UndefinedBehaviorSanitizer over everything, stopping at the first report (build-asan,
-# scripts/test-sanitizers.sh). PIPETTE_FUZZ (clang): the same plus libFuzzer's coverage
-# instrumentation, and the fuzz targets of tests/fuzz (build-fuzz, scripts/fuzz.sh).
+# Sanitized builds, configured in a folder of their own. PIPETTE_SANITIZE: AddressSanitizer and
+# UndefinedBehaviorSanitizer over everything, stopping at the first report (GCC or clang).
+# PIPETTE_FUZZ (clang): the same plus libFuzzer's coverage instrumentation and the fuzz targets
+# of tests/fuzz; build-fuzz is configured so, for scripts/fuzz.sh and scripts/test-sanitizers.sh.
 option(PIPETTE_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
 option(PIPETTE_FUZZ "Build the libFuzzer targets (clang; implies PIPETTE_SANITIZE)" OFF)
 if(PIPETTE_FUZZ)
