@@ -47,7 +47,11 @@ if(PIPETTE_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link -fsized-deallocation)
 endif()
 if(PIPETTE_SANITIZE)
-  set(PIPETTE_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all
+  # No vptr check: it needs the typeinfo of every polymorphic class whose objects it checks,
+  # and Debian builds glslang without RTTI, so the frontend's uses of glslang's classes
+  # (TIntermTyped, TIntermAggregate, ...) fail to link with it ("undefined reference to
+  # typeinfo for glslang::TIntermSymbol").
+  set(PIPETTE_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=all
       -fno-omit-frame-pointer)
   # -O1 and line tables only (-g1): what the sanitizers need for exact stacks, and much quicker to
   # build and to run under their checks than -O2 with full debug information.
