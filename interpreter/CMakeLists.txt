@@ -24,6 +24,9 @@ file(GLOB INTERPRETER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
 add_library(pipette_interpreter STATIC ${INTERPRETER_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/opcode_names.cpp)
 # Handlers view the register file as float, int and uint words alike.
 target_compile_options(pipette_interpreter PRIVATE -fno-strict-aliasing)
+# floor, ceil, trunc and round vectorize only when GCC may assume no floating-point traps
+# (the interpreter never reads the exception flags); results are unchanged, IEEE either way.
+target_compile_options(pipette_interpreter PRIVATE -fno-trapping-math)
 # The debugger's values and traces are JSON (interpreter/debug/glsl_value.hpp).
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(pipette_interpreter PUBLIC Threads::Threads nlohmann_json::nlohmann_json)

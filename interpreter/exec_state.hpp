@@ -3,6 +3,7 @@
 // lane; when lanes have diverged, results are blended so that lanes waiting elsewhere keep
 // their values (design decision 4).
 #pragma once
+#include <bit>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -28,7 +29,8 @@ class ExecState {
   LaneMask helpers = 0;    // helper lanes: execute, but write nothing visible
   LaneMask demoted = 0;    // lanes demoted to helpers by OpDemoteToHelperInvocation
   bool divergent = false;  // active != running: results must be blended
-  alignas(64) uint32_t select[kLanes] = {};  // when divergent: ~0u for active lanes, else 0
+  alignas(64) uint32_t select[kLanes] = {};  // ~0u for the lanes in `active`, else 0
+  LaneMask selectMask = 0;                   // the mask `select` was last filled for
   LaneMask* waiting = nullptr;  // per block of the module: lanes waiting there (executor.cpp)
 
   uint64_t executed = 0;   // instructions executed by this batch (lockstep: ~per invocation)
@@ -51,8 +53,10 @@ class ExecState {
   void setActive(LaneMask mask) {
     active = mask;
     divergent = (mask != running);
-    if (divergent)
+    if (mask != selectMask) {
+      selectMask = mask;
       for (uint32_t l = 0; l < kLanes; ++l) select[l] = 0u - ((mask >> l) & 1u);
+    }
   }
 
   void fail(std::string message, uint32_t line) {
@@ -63,31 +67,54 @@ class ExecState {
   }
 };
 
+// The word every active lane of a pointer register holds, if they all hold the same one (a
+// pointer parameter bound to a variable, an element chosen by an index that is the same in
+// every lane); kNotUniform otherwise. Inactive lanes may hold anything and are ignored.
+constexpr uint32_t kNotUniform = ~0u;
+inline uint32_t uniformWord(const ExecState& s, const uint32_t* lanes) {
+  const uint32_t first = lanes[std::countr_zero(s.active)];
+  uint32_t differ = 0;
+  for (size_t l = 0; l < kLanes; ++l) differ |= (lanes[l] ^ first) & s.select[l];
+  return differ ? kNotUniform : first;
+}
+
 // dst[c][l] = f(c, l) for n components, honouring divergence. T is a 32-bit type.
+// The lane loops carry `ivdep`: a result never partly overlaps an operand (registers are
+// whole components apart; a result may only coincide with an operand, component for
+// component, which an element-wise loop reads before it writes), so GCC needs no run-time
+// alias checks and vectorizes each 32-lane loop whole.
 template <class T, class F>
 inline void writeLanes(ExecState& s, uint32_t dstOffset, uint32_t n, F&& f) {
   T* __restrict d = s.reg<T>(dstOffset);
   if (!s.divergent) {
-    for (uint32_t c = 0; c < n; ++c)
-      for (uint32_t l = 0; l < kLanes; ++l) d[c * kLanes + l] = f(c, l);
+    for (size_t c = 0; c < n; ++c) {
+#pragma GCC ivdep
+      for (size_t l = 0; l < kLanes; ++l) d[c * kLanes + l] = f(uint32_t(c), uint32_t(l));
+    }
   } else {
-    for (uint32_t c = 0; c < n; ++c)
-      for (uint32_t l = 0; l < kLanes; ++l) {
-        T v = f(c, l);
+    const uint32_t* __restrict select = s.select;
+    for (size_t c = 0; c < n; ++c) {
+#pragma GCC ivdep
+      for (size_t l = 0; l < kLanes; ++l) {
+        T v = f(uint32_t(c), uint32_t(l));
         uint32_t bits, old;
         std::memcpy(&bits, &v, 4);
         std::memcpy(&old, &d[c * kLanes + l], 4);
-        bits = (bits & s.select[l]) | (old & ~s.select[l]);
+        bits = (bits & select[l]) | (old & ~select[l]);
         std::memcpy(&d[c * kLanes + l], &bits, 4);
       }
+    }
   }
 }
 
-// n whole components (every lane) from src to dst: a fixed-size move per component, which
-// the compiler turns into a few vector loads and stores (all loads first, so it is safe
-// even if the ranges overlapped).
+// n whole components (every lane) from src to dst, one component at a time (a component is
+// read whole before it is written, so it is safe where the ranges coincide).
 inline void moveComponents(uint32_t* dst, const uint32_t* src, uint32_t n) {
-  for (uint32_t c = 0; c < n; ++c) std::memmove(dst + c * kLanes, src + c * kLanes, kLanes * sizeof(uint32_t));
+  for (size_t c = 0; c < n; ++c) {
+    uint32_t lanes[kLanes];
+    for (size_t l = 0; l < kLanes; ++l) lanes[l] = src[c * kLanes + l];
+    for (size_t l = 0; l < kLanes; ++l) dst[c * kLanes + l] = lanes[l];
+  }
 }
 
 // Copies n components of all lanes from src to dst, honouring divergence.
@@ -107,11 +134,13 @@ inline void copyMasked(ExecState& s, uint32_t dst, uint32_t src, uint32_t n, Lan
   }
   uint32_t sel[kLanes];
   for (uint32_t l = 0; l < kLanes; ++l) sel[l] = laneIn(mask, l) ? ~0u : 0u;
-  for (uint32_t c = 0; c < n; ++c)
-    for (uint32_t l = 0; l < kLanes; ++l) {
+  for (size_t c = 0; c < n; ++c) {
+#pragma GCC ivdep
+    for (size_t l = 0; l < kLanes; ++l) {
       size_t i = c * kLanes + l;  // size_t: a uint32_t index could wrap, which stops vectorization
       d[i] = (a[i] & sel[l]) | (d[i] & ~sel[l]);
     }
+  }
 }
 
 }  // namespace pipette::interp

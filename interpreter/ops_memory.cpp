@@ -17,8 +17,11 @@ void opStoreStatic(ExecState& s, const Instruction& in) {
   copyMasked(s, in.result, in.a, in.n, s.active);
 }
 
+// Through a pointer register. Where every active lane points at the same place (a pointer
+// parameter, a uniform index) the value is one contiguous copy; else a gather, lane by lane.
 void opLoadDynamic(ExecState& s, const Instruction& in) {
   const uint32_t* pointer = s.creg<uint32_t>(in.a);
+  if (const uint32_t at = uniformWord(s, pointer); at != kNotUniform) return copyLanes(s, in.result, at, in.n);
   const uint32_t* regs = s.regs;
   writeLanes<uint32_t>(s, in.result, in.n, [=](uint32_t c, uint32_t l) {
     return regs[pointer[l] + c * kLanes + l];
@@ -28,6 +31,7 @@ void opLoadDynamic(ExecState& s, const Instruction& in) {
 void opStoreDynamic(ExecState& s, const Instruction& in) {
   const uint32_t* pointer = s.creg<uint32_t>(in.result);
   const uint32_t* value = s.creg<uint32_t>(in.a);
+  if (const uint32_t at = uniformWord(s, pointer); at != kNotUniform) return copyMasked(s, at, in.a, in.n, s.active);
   for (uint32_t l = 0; l < kLanes; ++l) {
     if (!laneIn(s.active, l)) continue;
     for (uint32_t c = 0; c < in.n; ++c) s.regs[pointer[l] + c * kLanes + l] = value[c * kLanes + l];
