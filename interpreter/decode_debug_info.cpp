@@ -119,10 +119,13 @@ class DebugInfoBuilder {
     v.type = typeOf(typeId);
     v.role = VariableRole::Parameter;
     v.function = static_cast<int32_t>(function);
-    const bool pointer = m_.types[typeId].kind == TypeKind::Pointer;
+    const uint32_t index = uint32_t(info_->functions[function].parameters.size());
+    const ParameterPassing passing = m_.functions[function].parameterPassing[index];
+    const bool pointer = passing == ParameterPassing::Pointer;
     v.storageClass = pointer ? m_.types[typeId].storageClass : uint32_t(spv::StorageClassFunction);
     v.home = pointer ? Variable::Home::PointerParameter : Variable::Home::Register;
-    v.reg = m_.regOf[id];
+    // A homed parameter is a copy of what its argument points at, in the callee's register.
+    v.reg = passing == ParameterPassing::Home ? m_.functions[function].parameterRegs[index] : m_.regOf[id];
     v.initialized = true;
     v.declarationLine = info_->functions[function].declarationLine;
     info_->functions[function].parameters.push_back(addVariable(std::move(v)));

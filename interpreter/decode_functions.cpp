@@ -122,11 +122,25 @@ void ModuleDecoder::declareFunction(const RawFunction& rf) {
   Function f;
   f.id = rf.id;
   f.name = m.names[rf.id];
-  for (const RawInstruction* p : rf.parameters) {
+  const uint32_t index = static_cast<uint32_t>(m.functions.size());
+  for (uint32_t i = 0; i < rf.parameters.size(); ++i) {
+    const RawInstruction* p = rf.parameters[i];
     uint32_t typeId = p->operand(1), id = p->operand(2);
-    bool pointer = m.types[typeId].kind == TypeKind::Pointer;
+    const bool pointer = m.types[typeId].kind == TypeKind::Pointer;
+    if (pointer && homed_[index][i]) {
+      // The parameter names a variable of the callee's own: loads and access chains through
+      // it are resolved while decoding, like those of any local.
+      const uint32_t words = m.types[m.types[typeId].element].words;
+      const uint32_t home = d_.allocate(words);
+      m.typeOfId[id] = typeId;
+      d_.setStaticPointer(id, home);
+      f.parameterRegs.push_back(home);
+      f.parameterPassing.push_back(ParameterPassing::Home);
+      f.parameterWords.push_back(words);
+      continue;
+    }
     f.parameterRegs.push_back(d_.defineResult(typeId, id));
-    f.parameterIsPointer.push_back(pointer);
+    f.parameterPassing.push_back(pointer ? ParameterPassing::Pointer : ParameterPassing::Value);
     f.parameterWords.push_back(pointer ? 1 : m.types[typeId].words);
   }
   const Type& rt = m.types[rf.resultType];
@@ -141,6 +155,7 @@ void ModuleDecoder::declareFunction(const RawFunction& rf) {
 void ModuleDecoder::decodeFunctions(std::span<const RawInstruction> body) {
   std::vector<RawFunction> functions = splitFunctions(body);
   if (d_.failed()) return;
+  chooseParameterHomes(functions);
   for (const RawFunction& rf : functions) declareFunction(rf);
   callees_.assign(functions.size(), {});
   for (uint32_t i = 0; i < functions.size() && !d_.failed(); ++i) {

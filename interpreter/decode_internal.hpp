@@ -60,6 +60,8 @@ class ModuleDecoder {
     std::vector<RawBlock> blocks;
   };
   std::vector<RawFunction> splitFunctions(std::span<const RawInstruction> body);
+  // decode_parameters.cpp: which pointer parameters are passed as copies in a home register.
+  void chooseParameterHomes(const std::vector<RawFunction>& functions);
   void declareFunction(const RawFunction& rf);
   std::vector<uint32_t> structuredOrder(const RawFunction& rf);
   void lowerFunction(const RawFunction& rf, uint32_t functionIndex);
@@ -84,6 +86,7 @@ class ModuleDecoder {
   // Phi copies per CFG edge, keyed by (from label << 32 | to label), before placement.
   std::unordered_map<uint64_t, std::vector<PhiCopy>> pendingEdges_;
   std::vector<std::vector<uint32_t>> callees_;  // per function index
+  std::vector<std::vector<bool>> homed_;        // per function index, per parameter
   uint32_t nextMemberSamplerBinding_ = ~0u;     // see addMemberSamplers; ~0u until first needed
   static constexpr uint32_t kMaxMemberSamplers = 4096;  // as many as reflection lists
 };

@@ -121,14 +121,19 @@ struct Block {
   uint32_t continueBlock = ~0u;   // loop headers only
 };
 
+// How a call hands an argument to a parameter: its value copied into the parameter's register
+// (a by-value parameter, or a pointer parameter the callee only reads, whose register is then
+// the home of a copy of what the argument points at: decode_parameters.cpp), or its address.
+enum class ParameterPassing : uint8_t { Value, Home, Pointer };
+
 struct Function {
   uint32_t id = 0;
   std::string name;
   uint32_t firstBlock = 0;  // into Module::blocks; block 0 of the function is its entry
   uint32_t blockCount = 0;
   std::vector<uint32_t> parameterRegs;  // one per OpFunctionParameter
-  std::vector<bool> parameterIsPointer;
-  std::vector<uint32_t> parameterWords;
+  std::vector<ParameterPassing> parameterPassing;
+  std::vector<uint32_t> parameterWords;  // words copied in (Value, Home) or 1 (Pointer)
   uint32_t returnReg = ~0u;
   uint32_t returnWords = 0;
 };

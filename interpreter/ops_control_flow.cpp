@@ -9,18 +9,18 @@ namespace {
 
 constexpr uint32_t kStaticPointerArg = ~0u;
 
-// extra: (parameter register, source, words or kStaticPointerArg) per argument. Parameter
-// registers belong to the callee alone, so arguments are copied for all lanes.
+// extra: (parameter register, source, words or kStaticPointerArg) per argument. A value, or
+// the words a homed pointer parameter reads, is copied for the calling lanes (a parameter is
+// a variable the debugger shows); a pointer known when decoding is the same in every lane.
 void opFunctionCall(ExecState& s, const Instruction& in) {
   const Module& m = *s.module;
   const uint32_t* e = m.extra.data() + in.extra;
   for (uint32_t i = 0; i + 2 < in.extraCount; i += 3) {
-    uint32_t* param = s.reg<uint32_t>(e[i]);
     if (e[i + 2] == kStaticPointerArg) {
+      uint32_t* param = s.reg<uint32_t>(e[i]);
       for (uint32_t l = 0; l < kLanes; ++l) param[l] = e[i + 1];
     } else {
-      const uint32_t* src = s.creg<uint32_t>(e[i + 1]);
-      for (uint32_t w = 0; w < e[i + 2] * kLanes; ++w) param[w] = src[w];
+      copyMasked(s, e[i], e[i + 1], e[i + 2], s.active);
     }
   }
   ++s.callDepth;
@@ -51,7 +51,15 @@ void lowerFunctionCall(Decoder& d, const RawInstruction& ri, uint32_t callee) {
     uint32_t p = i - 4;
     if (p >= f.parameterRegs.size()) break;
     args.push_back(f.parameterRegs[p]);
-    if (f.parameterIsPointer[p]) {
+    if (f.parameterPassing[p] == ParameterPassing::Home) {
+      auto sp = d.staticPointer(ri.w[i]);
+      if (!sp) {
+        d.refuse(ri, "internal error: the argument of a homed parameter is not known when decoding");
+        return;
+      }
+      args.push_back(*sp);
+      args.push_back(f.parameterWords[p]);
+    } else if (f.parameterPassing[p] == ParameterPassing::Pointer) {
       if (auto sp = d.staticPointer(ri.w[i])) {
         args.push_back(*sp);
         args.push_back(kStaticPointerArg);

@@ -5,7 +5,7 @@ pipette_add_test(interpreter_tests
 
 # GLSL compiled by the frontend and run by the interpreter, compared with GLM on the host.
 pipette_add_test(interpreter_glsl_tests
-  SOURCES glsl_program.cpp glsl_end_to_end_test.cpp sampler_structs_test.cpp
+  SOURCES glsl_program.cpp glsl_end_to_end_test.cpp sampler_structs_test.cpp decode_calls_test.cpp
   LIBS pipette_interpreter pipette_frontend glm::glm)
 
 # The debugger's engine side: the debug side table, the trace recorder, values, expressions.

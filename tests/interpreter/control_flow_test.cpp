@@ -223,6 +223,32 @@ TEST(ControlFlow, FunctionCallWithPointerParameterAndEarlyReturn) {
   }
 }
 
+TEST(ControlFlow, TwoPointerParametersToOneVariableAlias) {
+  // float g(inout float a, inout float b) { b = 2.0; return a; } called as g(v, v): a reads
+  // what b wrote, so neither may be a copy of its own (decode_parameters.cpp).
+  auto m = buildFragment(R"(
+    %fnty2 = OpTypeFunction %f32 %pfnf %pfnf
+        %g = OpFunction %f32 None %fnty2
+       %pa = OpFunctionParameter %pfnf
+       %pb = OpFunctionParameter %pfnf
+       %ge = OpLabel
+             OpStore %pb %f2
+       %ra = OpLoad %f32 %pa
+             OpReturnValue %ra
+             OpFunctionEnd)", R"(
+      %var = OpVariable %pfnf Function
+      %x = OpCompositeExtract %f32 %a 0
+      OpStore %var %x
+      %ret = OpFunctionCall %f32 %g %var %var
+      %v4 = OpCompositeConstruct %v4f %ret %x %f0 %f1
+      OpStore %out0 %v4
+      OpReturn)");
+  ASSERT_TRUE(m);
+  LaneRun r = runLanes(m, lanesWithX([](int l) { return float(l); }), {});
+  ASSERT_TRUE(r.result.ok) << r.result.error;
+  for (int l = 0; l < 16; ++l) EXPECT_FLOAT_EQ(r.out[l][0], 2.0f) << l;
+}
+
 TEST(ControlFlow, DerivativesComeFromQuadLanes) {
   // Lane value v = 3*x + 5*y for a quad at (x, y) in {0,1}^2: dFdx = 3, dFdy = 5 everywhere.
   auto m = buildFragment("", R"(
