@@ -1,19 +1,26 @@
 // compileShader: the frontend's own checks first (NUL byte, #version, macro bombs), then the
-// lowering plan, glslang (parsing again for consts it cannot fold), the AST checks glslang
+// shader as written at its own version (as_written_check.hpp), the lowering plan, glslang
+// for SPIR-V (parsing again for consts it cannot fold), the AST checks glslang
 // reports without a line (missing main, recursion), SPIR-V generation, validation, optional
-// optimization, and reflection.
+// optimization, reflection, and the checks of what the shader writes and divides.
 #include "frontend/glsl_compiler.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <exception>
 
+#include <spirv/unified1/spirv.hpp>
+
+#include "frontend/actionable_errors.hpp"
+#include "frontend/as_written_check.hpp"
 #include "frontend/ast_facts.hpp"
 #include "frontend/glsl_tokens.hpp"
+#include "frontend/integer_division.hpp"
 #include "frontend/glslang_session.hpp"
 #include "frontend/large_stack_thread.hpp"
 #include "frontend/legacy_builtins.hpp"
 #include "frontend/macro_guard.hpp"
+#include "frontend/output_checks.hpp"
 #include "frontend/shader_lowering.hpp"
 #include "frontend/spirv_passes.hpp"
 #include "frontend/spirv_sampler_structs.hpp"
@@ -53,11 +60,11 @@ bool checkSource(const SourceText& source, const std::string& path, std::vector<
 
 // OpExecutionMode %main OriginUpperLeft -> OriginLowerLeft: gl_FragCoord as in OpenGL.
 void useLowerLeftOrigin(std::vector<uint32_t>& words) {
-  constexpr uint32_t kOpExecutionMode = 16, kOriginUpperLeft = 7, kOriginLowerLeft = 8;
   for (size_t i = 5; i < words.size();) {
     uint32_t op = words[i] & 0xffff, count = words[i] >> 16;
     if (count == 0) return;
-    if (op == kOpExecutionMode && count >= 3 && words[i + 2] == kOriginUpperLeft) words[i + 2] = kOriginLowerLeft;
+    if (op == spv::OpExecutionMode && count >= 3 && words[i + 2] == spv::ExecutionModeOriginUpperLeft)
+      words[i + 2] = spv::ExecutionModeOriginLowerLeft;
     i += count;
   }
 }
@@ -81,9 +88,30 @@ bool hasInterpolationQualifier(const SourceText& source, int line, int column) {
   return false;
 }
 
+// A member of a named interface block ("Data.color", "Data[1].color"): where the member is
+// declared inside `Data { ... }`; npos when it is not found.
+size_t findBlockMember(const std::vector<GlslToken>& tokens, const std::string& name) {
+  std::string block = name.substr(0, name.find_first_of(".[")), member = name.substr(name.rfind('.') + 1);
+  for (size_t i = 0; i + 1 < tokens.size(); ++i) {
+    if (tokens[i].text != block || tokens[i + 1].text != "{") continue;
+    for (size_t k = i + 2; k < tokens.size() && tokens[k].text != "}"; ++k)
+      if (tokens[k].text == member && tokens[k].kind == GlslToken::Kind::Identifier) return tokens[k].offset;
+  }
+  return std::string_view::npos;
+}
+
 void annotateDeclarations(const AstFacts& facts, const SourceText& source, std::vector<StageVariable>& vars) {
+  std::vector<GlslToken> tokens = tokenizeGlsl(source.text());
   for (StageVariable& v : vars) {
     if (!v.builtIn.empty()) continue;
+    if (v.memberIndex >= 0 && v.name.find('.') != std::string::npos) {
+      if (size_t at = findBlockMember(tokens, v.name); at != std::string_view::npos) {
+        SourcePosition p = source.positionOf(at);
+        v.declarationLine = p.line, v.declarationColumn = p.column;
+      }
+      v.explicitInterpolation = hasInterpolationQualifier(source, v.declarationLine, v.declarationColumn);
+      continue;
+    }
     for (const GlobalDeclaration& g : facts.globals) {
       if (g.name != v.name) continue;
       v.explicitLocation = g.explicitLocation && !v.legacy;
@@ -138,13 +166,40 @@ void honourUniformInitializers(ShaderStage stage, CompiledShader& out) {
   out.diagnostics.erase(std::remove_if(out.diagnostics.begin(), out.diagnostics.end(), dropped), out.diagnostics.end());
 }
 
+// The dialect of a text without #version. Until Pipette's Shadertoy wrapper (pipeline) says
+// "300 es" in ShaderSource::versionWhenAbsent, its prelude is recognized by the output it
+// declares under Pipette's reserved prefix; drop this rule when the wrapper sets the field.
+std::string versionWhenAbsent(const ShaderSource& src, const SourceText& text) {
+  if (!src.versionWhenAbsent.empty() || src.stage != ShaderStage::Fragment) return src.versionWhenAbsent;
+  std::vector<GlslToken> tokens = tokenizeGlsl(text.text());
+  for (size_t i = 0; i + 3 < tokens.size(); ++i)
+    if (tokens[i].text == "out" && tokens[i + 1].text == "vec4" && tokens[i + 2].text == "pipette_fragColor") return "300 es";
+  return {};
+}
+
+// The student heard about their shader from the as-written parse; of the lowered parse's messages
+// only its errors (what Pipette cannot lower) and the dropped-initializer warning that
+// honourUniformInitializers acts on are kept. Its other warnings are about the lowered text.
+void keepLoweringMessages(const std::vector<Diagnostic>& lowered, std::vector<Diagnostic>& out) {
+  for (const Diagnostic& d : lowered)
+    if (d.severity == Severity::Error || isDroppedInitializerWarning(d.message)) out.push_back(d);
+}
+
 void compileInto(const ShaderSource& src, const CompileOptions& options, CompiledShader& out) {
   SourceText source(src.text);
   out.sourceText = source.text();
   if (!checkSource(source, src.path, out.diagnostics)) return;
-  LoweringPlan plan = planLowering(findVersionDirective(source), src.stage, source.text());
+  VersionDirective version = findVersionDirective(source, versionWhenAbsent(src, source));
+  LoweringPlan plan = planLowering(version, src.stage, source.text());
   out.legacyNames = plan.legacyNames;
-  ParsedShader parsed = parseShader(src, source, plan, options.debugInfo, out.diagnostics);
+  std::vector<Diagnostic> asWritten;
+  if (!src.generatedByPipette()) asWritten = checkAsWritten(src, source, version, plan.insertions);
+  makeDiagnosticsActionable(asWritten, source, version, src.stage);
+  out.diagnostics.insert(out.diagnostics.end(), asWritten.begin(), asWritten.end());
+  if (hasErrors(out.diagnostics)) return;
+  std::vector<Diagnostic> lowered;
+  ParsedShader parsed = parseShader(src, source, plan, options.debugInfo, GlslangTarget::Spirv, lowered);
+  keepLoweringMessages(lowered, out.diagnostics);
   if (!parsed.ok) return;
   GlslangSession& session = *parsed.session;
   out.glslVersion = session.version();
@@ -160,6 +215,11 @@ void compileInto(const ShaderSource& src, const CompileOptions& options, Compile
   annotateDeclarations(facts, source, out.reflection.outputs);
   restoreBoolUniforms(facts, out.reflection.uniforms);
   honourUniformInitializers(src.stage, out);
+  std::vector<Diagnostic> outputs = checkOutputWrites(facts, out.reflection, src.stage, source, src.path);
+  std::vector<Diagnostic> divisions =
+      findTruncatingDivisions(*session.intermediate(), source, parsed.plan->insertions, src.path);
+  for (const std::vector<Diagnostic>* more : {&outputs, &divisions})
+    out.diagnostics.insert(out.diagnostics.end(), more->begin(), more->end());
   out.ok = !hasErrors(out.diagnostics);
 }
 

@@ -18,7 +18,7 @@ bool contains(const int* begin, const int* end, int v) { return std::find(begin,
 
 }  // namespace
 
-VersionDirective findVersionDirective(const SourceText& source) {
+VersionDirective findVersionDirective(const SourceText& source, std::string_view versionWhenAbsent) {
   VersionDirective v;
   std::vector<GlslToken> tokens = tokenizeGlsl(source.text());
   for (size_t i = 0; i + 1 < tokens.size(); ++i) {
@@ -37,9 +37,37 @@ VersionDirective findVersionDirective(const SourceText& source) {
       }
     }
     v.es = v.number == 100 || v.profile == "es";
-    break;
+    return v;
+  }
+  if (!versionWhenAbsent.empty()) {  // "300 es", "330 compatibility"
+    std::vector<GlslToken> words = tokenizeGlsl(versionWhenAbsent);
+    if (!words.empty()) std::from_chars(words[0].text.data(), words[0].text.data() + words[0].text.size(), v.number);
+    if (words.size() > 1) v.profile = std::string(words[1].text);
+    v.es = v.number == 100 || v.profile == "es";
+    return v;
+  }
+  for (size_t i = 0; i + 2 < tokens.size(); ++i) {  // `precision mediump float;`
+    bool statement = i == 0 || tokens[i - 1].text == ";" || tokens[i - 1].text == "}" || tokens[i].firstOnLine;
+    std::string_view q = tokens[i + 1].text;
+    if (statement && tokens[i].text == "precision" && (q == "lowp" || q == "mediump" || q == "highp")) {
+      v.precisionImpliesEs = v.es = true;
+      v.number = 100;
+      break;
+    }
   }
   return v;
+}
+
+bool isCoreProfile(const VersionDirective& v) {
+  return !v.es && v.profile != "compatibility" && (v.profile == "core" || v.number >= 150);
+}
+
+std::string dialectName(const VersionDirective& v) {
+  int n = v.number;
+  std::string number = std::to_string(n / 100) + "." + (n % 100 < 10 ? "0" : "") + std::to_string(n % 100);
+  if (v.es) return "GLSL ES " + number;
+  if (v.profile == "compatibility") return "GLSL " + number + " compatibility";
+  return "GLSL " + number + (isCoreProfile(v) ? " core" : "");
 }
 
 std::optional<Diagnostic> checkVersionDirective(const VersionDirective& v, const SourceText& source,

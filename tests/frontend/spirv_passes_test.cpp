@@ -9,7 +9,7 @@
 #include "frontend/spirv_disassembly.hpp"
 #include "frontend/spirv_passes.hpp"
 #include "frontend/spirv_validator.hpp"
-#include "tests/frontend/test_util.hpp"
+#include "tests/frontend/helpers/test_util.hpp"
 
 namespace pipette::frontend::test {
 
@@ -36,7 +36,9 @@ TEST(SpirvPasses, OptimizedExamplesValidateAndKeepLines) {
     EXPECT_GT(countOf(disassembleSpirv(optimized.spirv), "OpLine"), 0) << path;
     // The interface the code uses survives optimization (unused built-in inputs may go).
     for (const StageVariable& in : plain.reflection.inputs)
-      if (in.used) EXPECT_NE(optimized.reflection.findInput(in.name), nullptr) << path << " " << in.name;
+      if (in.used) {
+        EXPECT_NE(optimized.reflection.findInput(in.name), nullptr) << path << " " << in.name;
+      }
     EXPECT_EQ(optimized.reflection.uniforms.size(), plain.reflection.uniforms.size()) << path;
   }
 }

@@ -8,7 +8,7 @@
 
 #include "interpreter/debug/hook.hpp"
 #include "interpreter/exec_state.hpp"
-#include "tests/interpreter/spirv_fixture.hpp"
+#include "tests/interpreter/helpers/spirv_fixture.hpp"
 
 namespace pipette::test {
 namespace {
@@ -81,7 +81,7 @@ void runLogged(const std::shared_ptr<const interp::Module>& m, interp::Batch& ba
                interp::LaneMask lanes = interp::kAllLanes) {
   batch.setDebugHook(&log);
   const interp::InterfaceVariable* in0 = m->findInput("in0");
-  for (uint32_t l = 0; l < interp::kLanes; ++l) batch.floats(in0->memoryOffset)[l] = float(l);
+  for (uint32_t l = 0; l < interp::kLanes; ++l) setFloatAt(batch, in0->memoryOffset, l, float(l));
   ASSERT_TRUE(batch.run(lanes).ok);
 }
 
@@ -122,8 +122,8 @@ TEST(DebugHook, SeesEveryInstructionWithItsLanesAndValues) {
   }
   EXPECT_TRUE(sawMultiply);
   // The outputs with a hook equal those without.
-  const float* out = batch.floats(m->findOutput("out0")->memoryOffset);
-  for (uint32_t l = 0; l < interp::kLanes; ++l) EXPECT_EQ(out[l], plain.out[l][0]) << l;
+  const uint32_t out = m->findOutput("out0")->memoryOffset;
+  for (uint32_t l = 0; l < interp::kLanes; ++l) EXPECT_EQ(floatAt(batch, out, l), plain.out[l][0]) << l;
 }
 
 // The probe from the debugger's issue: `if (x < 5) discard; color = vec4(x, x, 0, 1);` showed

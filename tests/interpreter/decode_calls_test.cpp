@@ -7,7 +7,7 @@
 #include <glm/glm.hpp>
 
 #include "interpreter/stage_runner.hpp"
-#include "tests/interpreter/glsl_program.hpp"
+#include "tests/interpreter/helpers/glsl_program.hpp"
 
 namespace pipette::test {
 namespace {

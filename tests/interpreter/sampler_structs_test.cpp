@@ -12,7 +12,7 @@
 #include "frontend/glsl_compiler.hpp"
 #include "frontend/uniform_data.hpp"
 #include "interpreter/stage_runner.hpp"
-#include "tests/interpreter/glsl_program.hpp"
+#include "tests/interpreter/helpers/glsl_program.hpp"
 
 namespace pipette::test {
 namespace {
