@@ -1,7 +1,7 @@
 # Benchmarks (never timed tests). pipette-bench needs Mesa's EGL for the llvmpipe anchor.
 find_package(OpenGL COMPONENTS EGL)
 if(OpenGL_EGL_FOUND)
-  add_executable(pipette-bench pipette_bench.cpp llvmpipe_renderer.cpp allocation_counter.cpp)
+  add_executable(pipette-bench pipette_bench.cpp bench_scenes.cpp llvmpipe_renderer.cpp allocation_counter.cpp)
   target_link_libraries(pipette-bench PRIVATE pipette_assets OpenGL::EGL CLI11::CLI11 nlohmann_json::nlohmann_json)
   target_compile_definitions(pipette-bench PRIVATE PIPETTE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 else()

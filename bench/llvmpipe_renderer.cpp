@@ -34,7 +34,11 @@ namespace {
   X(PFNGLCLEARPROC, glClear) X(PFNGLENABLEPROC, glEnable) X(PFNGLDISABLEPROC, glDisable)          \
   X(PFNGLDRAWELEMENTSPROC, glDrawElements) X(PFNGLFINISHPROC, glFinish)                           \
   X(PFNGLREADPIXELSPROC, glReadPixels) X(PFNGLGETSTRINGPROC, glGetString)                         \
-  X(PFNGLDEPTHFUNCPROC, glDepthFunc) X(PFNGLPIXELSTOREIPROC, glPixelStorei)
+  X(PFNGLDEPTHFUNCPROC, glDepthFunc) X(PFNGLPIXELSTOREIPROC, glPixelStorei)                     \
+  X(PFNGLUNIFORM2FVPROC, glUniform2fv) X(PFNGLUNIFORM1IPROC, glUniform1i)                         \
+  X(PFNGLGENTEXTURESPROC, glGenTextures) X(PFNGLBINDTEXTUREPROC, glBindTexture)                   \
+  X(PFNGLACTIVETEXTUREPROC, glActiveTexture) X(PFNGLTEXIMAGE2DPROC, glTexImage2D)                 \
+  X(PFNGLTEXPARAMETERIPROC, glTexParameteri)
 
 }  // namespace
 
@@ -160,12 +164,31 @@ void LlvmpipeRenderer::setUniforms(const std::vector<GlUniform>& uniforms) {
     if (location < 0) continue;
     switch (u.values.size()) {
       case 1: g.glUniform1fv(location, 1, u.values.data()); break;
+      case 2: g.glUniform2fv(location, 1, u.values.data()); break;
       case 3: g.glUniform3fv(location, 1, u.values.data()); break;
       case 9: g.glUniformMatrix3fv(location, 1, GL_FALSE, u.values.data()); break;
       case 16: g.glUniformMatrix4fv(location, 1, GL_FALSE, u.values.data()); break;
       default: break;
     }
   }
+}
+
+void LlvmpipeRenderer::setTexture(uint32_t unit, const std::string& sampler, const std::vector<GlTextureLevel>& levels) {
+  State& g = *s_;
+  GLuint texture = 0;
+  g.glGenTextures(1, &texture);
+  g.glActiveTexture(GL_TEXTURE0 + unit);
+  g.glBindTexture(GL_TEXTURE_2D, texture);
+  for (size_t level = 0; level < levels.size(); ++level)
+    g.glTexImage2D(GL_TEXTURE_2D, GLint(level), GL_RGBA8, levels[level].width, levels[level].height, 0, GL_RGBA,
+                   GL_FLOAT, levels[level].rgba);
+  g.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  g.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  g.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  g.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  g.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, GLint(levels.size()) - 1);
+  const GLint location = g.glGetUniformLocation(g.program, sampler.c_str());
+  if (location >= 0) g.glUniform1i(location, GLint(unit));
 }
 
 double LlvmpipeRenderer::drawFrame() {

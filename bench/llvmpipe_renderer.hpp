@@ -16,7 +16,13 @@ struct GlMesh {
 
 struct GlUniform {
   std::string name;
-  std::vector<float> values;  // 3 (vec3), 1 (float), 9 (mat3), 16 (mat4)
+  std::vector<float> values;  // 1 (float), 2 (vec2), 3 (vec3), 9 (mat3), 16 (mat4)
+};
+
+// One mip level of an RGBA texture, 4 floats a texel, bottom row first (a view, not a copy).
+struct GlTextureLevel {
+  int32_t width = 0, height = 0;
+  const float* rgba = nullptr;
 };
 
 class LlvmpipeRenderer {
@@ -31,6 +37,9 @@ class LlvmpipeRenderer {
   bool setProgram(const std::string& vertexSource, const std::string& fragmentSource);
   void setMesh(const GlMesh& mesh);
   void setUniforms(const std::vector<GlUniform>& uniforms);
+  // A mipmapped RGBA8 2D texture on texture unit `unit`, sampled trilinearly with repeat,
+  // bound to the sampler uniform `sampler`.
+  void setTexture(uint32_t unit, const std::string& sampler, const std::vector<GlTextureLevel>& levels);
   // Clears, draws the mesh, glFinish(); returns milliseconds.
   double drawFrame();
   std::vector<uint8_t> readRgba8() const;  // bottom row first, like Pipette's framebuffer

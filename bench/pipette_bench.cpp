@@ -1,10 +1,12 @@
 // pipette-bench: renders the reference scene (a UV sphere filling ~74% of the target, per-vertex
-// position/normal/colour, depth test on, culling off) with Pipette and with Mesa's llvmpipe in
-// the same run, and reports milliseconds per frame, their ratio, and how many pixels differ.
+// position/normal/colour, depth test on, culling off) and the shader scenes (bench_scenes.hpp)
+// with Pipette and with Mesa's llvmpipe in the same run, and reports milliseconds per frame,
+// their ratio, and how many pixels differ. Shader scenes run Pipette on both modules, the
+// unoptimized one (what debug, shader-test and the grader run) and spirv-opt's.
 // llvmpipe runs in a forked child per configuration, since LP_NUM_THREADS is read once per
 // process. Frame times are the median and the minimum of --frames frames after a warm-up one.
 // `pipette-bench --help` lists the options (--scene, --tris, --threads, --size, --frames, --json,
-// --no-llvmpipe); with no selection every configuration runs.
+// --module, --no-llvmpipe); with no selection every configuration runs.
 #include <sched.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -15,45 +17,31 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <malloc.h>
+#include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
-#include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
-#include <glm/gtc/type_ptr.hpp>
 
 #include "bench/allocation_counter.hpp"
+#include "bench/bench_scenes.hpp"
 #include "bench/llvmpipe_renderer.hpp"
 #include "frontend/uniform_data.hpp"
-#include "pipeline/assets/mesh.hpp"
 #include "pipeline/renderer.hpp"
 
 namespace {
 
 using namespace pipette;
+using bench::Scene;
 
 struct Config {
   std::string scene;
   uint32_t tris = 2000, threads = 1, width = 1024, height = 1024, frames = 5;
+  bool optimize = true;  // Pipette runs spirv-opt's module (llvmpipe optimizes either way)
 };
-
-struct Scene {
-  pipeline::Mesh mesh;
-  std::string vertexSource, fragmentSource;
-  std::vector<bench::GlUniform> uniforms;
-};
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Untimed frames before the timed ones, for at least kWarmUpTime and at least one frame:
 // caches, allocations and compiled code settle, and on a virtual machine so do the CPUs,
@@ -73,36 +61,6 @@ double median(std::vector<double> v) {
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-// Camera 2.69 units from a unit sphere with a 45 degree field of view: the sphere's outline
-// has a radius of ~0.97 of the half-height, ~74% of a square target.
-Scene makeScene(const Config& c) {
-  Scene s;
-  s.mesh = pipeline::makeUvSphereWithTriangles(c.tris);
-  std::string dir = std::string(PIPETTE_SOURCE_DIR) + "/shaders/examples/";
-  s.vertexSource = readFile(dir + c.scene + ".vert");
-  s.fragmentSource = readFile(dir + c.scene + ".frag");
-  glm::mat4 model(1.0f);
-  glm::mat4 view = glm::lookAt(glm::vec3(0, 0, 2.69f), glm::vec3(0), glm::vec3(0, 1, 0));
-  glm::mat4 projection = glm::perspective(glm::radians(45.0f), float(c.width) / float(c.height), 0.1f, 10.0f);
-  glm::mat4 modelView = view * model;
-  glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(modelView)));
-  glm::vec3 lightDir = glm::normalize(glm::vec3(0.5f, 0.7f, 0.6f));
-  auto add = [&](const char* name, const float* v, size_t n) { s.uniforms.push_back({name, std::vector<float>(v, v + n)}); };
-  add("uModel", glm::value_ptr(model), 16);
-  add("uView", glm::value_ptr(view), 16);
-  add("uProjection", glm::value_ptr(projection), 16);
-  add("uModelView", glm::value_ptr(modelView), 16);
-  add("uNormalMatrix", glm::value_ptr(normalMatrix), 9);
-  add("uLightDir", glm::value_ptr(lightDir), 3);
-  const float lightColor[3] = {1.0f, 1.0f, 1.0f}, ambient[3] = {0.1f, 0.1f, 0.12f}, shininess = 48.0f;
-  const float camera[3] = {0.0f, 0.0f, 0.0f};
-  add("uLightColor", lightColor, 3);
-  add("uAmbient", ambient, 3);
-  add("uShininess", &shininess, 1);
-  add("uCameraPos", camera, 3);
-  return s;
-}
-
 struct Measurement {
   double ms = 0;     // median frame
   double minMs = 0;  // fastest frame: what other load on the machine disturbs least
@@ -112,11 +70,25 @@ struct Measurement {
   double allocationsPerFrame = 0;  // operator new calls per steady-state frame (all threads)
 };
 
+// The scene's textures as Pipette samples them, bound to the fragment shader's samplers.
+std::vector<std::unique_ptr<pipeline::Texture>> bindTextures(const Scene& s, const frontend::CompiledShader& shader,
+                                                             pipeline::DrawCall& call) {
+  std::vector<std::unique_ptr<pipeline::Texture>> textures;
+  pipeline::SamplerState sampler;
+  sampler.minFilter = pipeline::TextureFilter::LinearMipmapLinear;
+  for (const bench::BenchTexture& t : s.textures) {
+    textures.push_back(std::make_unique<pipeline::Texture>(interp::ImageDim::Dim2D, false, t.levels, sampler));
+    for (const frontend::SamplerBinding& b : shader.reflection.samplers)
+      if (b.name == t.sampler) call.fragmentImages.push_back({uint32_t(b.set), uint32_t(b.binding), 0, textures.back().get()});
+  }
+  return textures;
+}
+
 Measurement measurePipette(const Config& c, const Scene& s) {
   Measurement m;
-  pipeline::ProgramResult p = pipeline::buildProgram({c.scene + ".vert", s.vertexSource, frontend::ShaderStage::Vertex},
-                                                     {c.scene + ".frag", s.fragmentSource, frontend::ShaderStage::Fragment},
-                                                     {true, true});
+  pipeline::ProgramResult p = pipeline::buildProgram({s.vertexPath, s.vertexSource, frontend::ShaderStage::Vertex},
+                                                     {s.fragmentPath, s.fragmentSource, frontend::ShaderStage::Fragment},
+                                                     {c.optimize, true});
   if (!p.ok()) {
     m.error = frontend::formatDiagnostics(p.diagnostics);
     return m;
@@ -142,6 +114,7 @@ Measurement measurePipette(const Config& c, const Scene& s) {
       if (data.has(u.name)) data.set(u.name, std::span<const float>(u.values));
     (stage ? call.fragmentUniforms : call.vertexUniforms).push_back({uint32_t(data.set()), uint32_t(data.binding()), data.bytes()});
   }
+  const std::vector<std::unique_ptr<pipeline::Texture>> textures = bindTextures(s, p.program->fragmentShader, call);
   pipeline::Framebuffer fb({c.width, c.height, {pipeline::ColorFormat::Rgba8Unorm}, true});
   pipeline::Renderer renderer(c.threads);
   std::vector<double> times;
@@ -189,6 +162,11 @@ void runLlvmpipeChild(const Config& c, const Scene& s, int fd) {
     mesh.indices = s.mesh.indices;
     gl.setMesh(mesh);
     gl.setUniforms(s.uniforms);
+    for (uint32_t unit = 0; unit < s.textures.size(); ++unit) {
+      std::vector<bench::GlTextureLevel> levels;
+      for (const pipeline::TextureLevel& l : s.textures[unit].levels) levels.push_back({l.width, l.height, l.texels.data()});
+      gl.setTexture(unit, s.textures[unit].sampler, levels);
+    }
     std::vector<double> times;
     warmUp([&] { gl.drawFrame(); });
     for (uint32_t f = 0; f < c.frames; ++f) times.push_back(gl.drawFrame());
@@ -273,9 +251,10 @@ void pinToCpus(const cpu_set_t& allowed, unsigned threads) {
   if (taken) sched_setaffinity(0, sizeof set, &set);
 }
 
-// The command line: by default every scene, triangle count and thread count.
+// The command line: by default every sphere scene at every triangle count and thread count,
+// then every shader scene on one thread at 800x600, unoptimized and optimized.
 struct BenchArgs {
-  std::optional<std::string> scene;
+  std::optional<std::string> scene, module;
   std::optional<uint32_t> tris, threads;
   std::string size;
   Config base;
@@ -283,14 +262,20 @@ struct BenchArgs {
 };
 
 void addOptions(CLI::App& app, BenchArgs& a) {
+  std::vector<std::string> scenes = bench::kSphereScenes;
+  scenes.insert(scenes.end(), bench::kShaderScenes.begin(), bench::kShaderScenes.end());
   app.add_option("--scene", a.scene, "one scene (default: all)")
-      ->check(CLI::IsMember({"flat", "gouraud", "phong"}).description(""))
-      ->type_name("flat|gouraud|phong");
-  app.add_option("--tris", a.tris, "about this many triangles (default: 2000, 50000 and 500000)")->type_name("N");
-  app.add_option("--threads", a.threads, "Pipette's and llvmpipe's threads (default: 1, then 2)")
+      ->check(CLI::IsMember(scenes).description(""))
+      ->type_name("flat|gouraud|phong|raymarch|fbm|lights|textured");
+  app.add_option("--tris", a.tris, "sphere scenes: about this many triangles (default: 2000, 50000 and 500000)")
+      ->type_name("N");
+  app.add_option("--threads", a.threads, "Pipette's and llvmpipe's threads (default: 1, then 2; shader scenes 1)")
       ->check(CLI::Range(1, 256).description(""))
       ->type_name("N");
-  app.add_option("--size", a.size, "the target in pixels (default 1024x1024)")->type_name("WxH");
+  app.add_option("--size", a.size, "the target in pixels (default 1024x1024; shader scenes 800x600)")->type_name("WxH");
+  app.add_option("--module", a.module, "shader scenes: Pipette's module (default: both; sphere scenes: optimized)")
+      ->check(CLI::IsMember({"unoptimized", "optimized"}).description(""))
+      ->type_name("unoptimized|optimized");
   app.add_option("--frames", a.base.frames, "timed frames after the warm-up (default 5)")->type_name("N");
   app.add_flag("--json", a.json, "one JSON object a configuration, a line each");
   app.add_flag("--no-llvmpipe", a.noLlvmpipe, "Pipette alone");
@@ -299,21 +284,32 @@ void addOptions(CLI::App& app, BenchArgs& a) {
 // Every configuration the options select. Throws CLI::ValidationError for a bad --size.
 std::vector<Config> configsOf(const BenchArgs& a) {
   Config base = a.base;
-  if (!a.size.empty() && std::sscanf(a.size.c_str(), "%ux%u", &base.width, &base.height) != 2)
+  bool sized = !a.size.empty();
+  if (sized && std::sscanf(a.size.c_str(), "%ux%u", &base.width, &base.height) != 2)
     throw CLI::ValidationError("--size", "takes WIDTHxHEIGHT, like 1024x1024 (got '" + a.size + "')");
-  std::vector<std::string> scenes = a.scene ? std::vector<std::string>{*a.scene} : std::vector<std::string>{"flat", "gouraud", "phong"};
-  std::vector<uint32_t> tris = a.tris ? std::vector<uint32_t>{*a.tris} : std::vector<uint32_t>{2000, 50000, 500000};
-  std::vector<uint32_t> threads = a.threads ? std::vector<uint32_t>{*a.threads} : std::vector<uint32_t>{1, 2};
+  std::vector<std::string> scenes = a.scene ? std::vector<std::string>{*a.scene} : bench::kSphereScenes;
+  if (!a.scene) scenes.insert(scenes.end(), bench::kShaderScenes.begin(), bench::kShaderScenes.end());
   std::vector<Config> out;
-  for (const std::string& sc : scenes)
+  for (const std::string& sc : scenes) {
+    const bool sphere = bench::isSphereScene(sc);
+    std::vector<uint32_t> tris = a.tris && sphere ? std::vector<uint32_t>{*a.tris}
+                                 : sphere        ? std::vector<uint32_t>{2000, 50000, 500000}
+                                                 : std::vector<uint32_t>{0};
+    std::vector<uint32_t> threads = a.threads ? std::vector<uint32_t>{*a.threads}
+                                    : sphere  ? std::vector<uint32_t>{1, 2}
+                                              : std::vector<uint32_t>{1};
+    std::vector<bool> optimize = sphere      ? std::vector<bool>{true}
+                                 : a.module ? std::vector<bool>{*a.module == "optimized"}
+                                            : std::vector<bool>{false, true};
     for (uint32_t t : tris)
-      for (uint32_t th : threads) {
-        Config c = base;
-        c.scene = sc;
-        c.tris = t;
-        c.threads = th;
-        out.push_back(c);
-      }
+      for (uint32_t th : threads)
+        for (bool o : optimize) {
+          Config c = base;
+          c.scene = sc, c.tris = t, c.threads = th, c.optimize = o;
+          if (!sphere && !sized) c.width = 800, c.height = 600;
+          out.push_back(c);
+        }
+  }
   return out;
 }
 
@@ -322,13 +318,16 @@ void printResult(bool json, const Config& c, const Scene& s, const Measurement& 
                  uint64_t mismatch) {
   const double ratio = l.ms > 0 ? p.ms / l.ms : 0, ratioMin = l.minMs > 0 ? p.minMs / l.minMs : 0;
   if (!json) {
-    std::printf("%-8s %8zu %7u %12.2f %12.2f %7.2f %9.2f %10llu %12.1f\n", c.scene.c_str(), s.mesh.triangleCount(),
-                c.threads, p.ms, l.ms, ratio, ratioMin, (unsigned long long)mismatch, p.allocationsPerFrame);
+    std::printf("%-8s %-11s %8zu %7u %12.2f %12.2f %7.2f %9.2f %10llu %12.1f\n", c.scene.c_str(),
+                c.optimize ? "optimized" : "unoptimized", s.mesh.triangleCount(), c.threads, p.ms, l.ms, ratio, ratioMin,
+                (unsigned long long)mismatch, p.allocationsPerFrame);
     return;
   }
   // Divided, not multiplied, by the scale: 4151 / 100.0 is the double that prints as 41.51.
   auto rounded = [](double v, double scale) { return std::round(v * scale) / scale; };
   nlohmann::ordered_json line = {{"scene", c.scene},
+                                 {"module", c.optimize ? "optimized" : "unoptimized"},
+                                 {"size", std::to_string(c.width) + "x" + std::to_string(c.height)},
                                  {"tris", s.mesh.triangleCount()},
                                  {"threads", c.threads},
                                  {"pipette_ms", rounded(p.ms, 100)},
@@ -346,7 +345,8 @@ void printResult(bool json, const Config& c, const Scene& s, const Measurement& 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app("pipette-bench: the reference scene rendered by Pipette and by Mesa's llvmpipe in the same run;\n"
+  CLI::App app("pipette-bench: the reference scene and the shader scenes rendered by Pipette and by Mesa's llvmpipe\n"
+               "in the same run;\n"
                "milliseconds per frame, their ratio, and how many pixels differ.",
                "pipette-bench");
   BenchArgs args;
@@ -363,14 +363,14 @@ int main(int argc, char** argv) {
   }
   const bool json = args.json, withLlvmpipe = !args.noLlvmpipe;
   if (!json)
-    std::printf("%-8s %8s %7s %12s %12s %7s %9s %10s %12s\n", "scene", "tris", "threads", "pipette ms", "llvmpipe ms",
-                "ratio", "min ratio", "mismatch", "allocs/frame");
+    std::printf("%-8s %-11s %8s %7s %12s %12s %7s %9s %10s %12s\n", "scene", "module", "tris", "threads", "pipette ms",
+                "llvmpipe ms", "ratio", "min ratio", "mismatch", "allocs/frame");
   cpu_set_t allowed;
   CPU_ZERO(&allowed);
   sched_getaffinity(0, sizeof allowed, &allowed);
   for (const Config& c : configs) {
     pinToCpus(allowed, c.threads);
-    Scene s = makeScene(c);
+    Scene s = bench::makeScene(c.scene, c.tris, c.width, c.height);
     Measurement p = measurePipette(c, s);
     Measurement l = withLlvmpipe ? measureLlvmpipe(c, s) : Measurement{};
     if (!p.error.empty()) { std::fprintf(stderr, "pipette: %s\n", p.error.c_str()); return 1; }
