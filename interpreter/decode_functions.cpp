@@ -251,6 +251,7 @@ void ModuleDecoder::lowerFunction(const RawFunction& rf, uint32_t functionIndex)
   d_.forwardStores = rf.id == entryId_ && returns <= 1;
   d_.blockIndexByLabel.clear();
   for (uint32_t i = 0; i < order.size(); ++i) d_.blockIndexByLabel[rf.blocks[order[i]].label] = i;
+  collectPointerRoots(rf, functionIndex);
   Function& f = m.functions[functionIndex];
   f.firstBlock = static_cast<uint32_t>(m.blocks.size());
   f.blockCount = static_cast<uint32_t>(order.size());
@@ -270,6 +271,7 @@ void ModuleDecoder::lowerFunction(const RawFunction& rf, uint32_t functionIndex)
       return;
     }
     d_.blockStart = block.firstInstruction;
+    chooseLoadsInPlace(rb);
     for (const RawInstruction* ri : rb.instructions) {
       if (isTerminator(ri->op)) lowerTerminator(rb, *ri);
       else lowerInstruction(*ri);
@@ -290,6 +292,9 @@ void ModuleDecoder::lowerInstruction(const RawInstruction& ri) {
       d_.module().initialValues.push_back({reg, std::vector<uint32_t>(d_.type(ri.operand(1)).words, 0)});
       return;
     }
+    case spv::OpLoad:
+      if (lowerLoadInPlace(ri)) return;
+      break;
     case spv::OpFunctionCall: {
       auto it = d_.functionIndexById.find(ri.operand(3));
       if (it == d_.functionIndexById.end()) {

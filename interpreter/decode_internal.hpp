@@ -7,6 +7,7 @@
 #include <span>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "interpreter/decoder.hpp"
@@ -72,6 +73,13 @@ class ModuleDecoder {
   uint32_t edgeCopies(uint32_t fromLabel, uint32_t toLabel);
   void checkRecursion();
 
+  // decode_loads_in_place.cpp: loads that read their variable in place.
+  void collectPointerRoots(const RawFunction& rf, uint32_t functionIndex);
+  bool mayWrite(uint32_t written, uint32_t read) const;
+  bool mayWriteRoot(const RawInstruction& ri, uint32_t read) const;
+  void chooseLoadsInPlace(const RawBlock& block);
+  bool lowerLoadInPlace(const RawInstruction& ri);
+
   // decode_debug_info.cpp
   void buildDebugInfo();
 
@@ -87,6 +95,11 @@ class ModuleDecoder {
   std::unordered_map<uint64_t, std::vector<PhiCopy>> pendingEdges_;
   std::vector<std::vector<uint32_t>> callees_;  // per function index
   std::vector<std::vector<bool>> homed_;        // per function index, per parameter
+  // Per function being lowered: each pointer's root variable or parameter; the roots that are
+  // the function's own (locals, homed parameters) and its callers' (pointer parameters).
+  std::unordered_map<uint32_t, uint32_t> roots_;
+  std::unordered_set<uint32_t> localRoots_, openParameterRoots_;
+  std::unordered_set<uint32_t> loadsInPlace_;  // of the block being lowered
   uint32_t nextMemberSamplerBinding_ = ~0u;     // see addMemberSamplers; ~0u until first needed
   static constexpr uint32_t kMaxMemberSamplers = 4096;  // as many as reflection lists
 };

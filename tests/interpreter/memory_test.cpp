@@ -148,6 +148,52 @@ TEST(Memory, StoreInACalleeCalledBySomeLanesLeavesTheOthersAlone) {
   }
 }
 
+// Loads read a variable in place only while nothing writes it (decode_loads_in_place.cpp):
+// each of these reads an old value after the variable was overwritten, directly, through a
+// view of the loaded vector, and through a callee's pointer parameter.
+TEST(Memory, AValueLoadedBeforeAStoreKeepsTheOldValue) {
+  auto m = buildFragment(R"(
+      %fnp = OpTypeFunction %void %pfn4f
+      %zeros = OpConstantComposite %v4f %f0 %f0 %f0 %f0
+      %clobber = OpFunction %void None %fnp
+      %target = OpFunctionParameter %pfn4f
+      %ce = OpLabel
+      OpStore %target %zeros
+      OpReturn
+      OpFunctionEnd)", R"(
+      %var = OpVariable %pfnf Function
+      %vec = OpVariable %pfn4f Function
+      %x = OpCompositeExtract %f32 %a 0
+      OpStore %var %x
+      %old = OpLoad %f32 %var
+      OpStore %var %f2
+      %new = OpLoad %f32 %var
+      OpStore %vec %a
+      %whole = OpLoad %v4f %vec
+      %oldY = OpCompositeExtract %f32 %whole 1
+      OpStore %vec %b
+      %before = OpLoad %v4f %vec
+      %beforeZ = OpCompositeExtract %f32 %before 2
+      %none = OpFunctionCall %void %clobber %vec
+      %sum = OpFAdd %f32 %oldY %beforeZ
+      %v = OpCompositeConstruct %v4f %old %new %sum %f0
+      OpStore %out0 %v
+      OpReturn)");
+  ASSERT_TRUE(m);
+  std::vector<Vec4> a, b;
+  for (uint32_t l = 0; l < interp::kLanes; ++l) {
+    a.push_back({float(l), float(2 * l), 0, 0});
+    b.push_back({0, 0, 100.0f + float(l), 0});
+  }
+  LaneRun r = runLanes(m, a, b);
+  ASSERT_TRUE(r.result.ok) << r.result.error;
+  for (uint32_t l = 0; l < interp::kLanes; ++l) {
+    EXPECT_FLOAT_EQ(r.out[l][0], float(l)) << l;
+    EXPECT_FLOAT_EQ(r.out[l][1], 2.0f) << l;
+    EXPECT_FLOAT_EQ(r.out[l][2], float(2 * l) + 100.0f + float(l)) << l;
+  }
+}
+
 TEST(Memory, StoreOfAValueUsedTwiceIsKept) {
   // %v is stored and used again: it needs its own register, so the store stays a copy.
   auto m = buildFragment("%poutf = OpTypePointer Output %f32", R"(
