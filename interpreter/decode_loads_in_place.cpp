@@ -2,7 +2,9 @@
 // before every use (`x + 1.0` is OpLoad x, then OpFAdd), and a load is a copy of every lane.
 // When nothing can write the variable between the load and the value's last use, and every
 // use is in the load's block, the value may simply name the variable's own words, as a load
-// from read-only memory already does (lowerLoad, ops_memory.cpp): the load costs nothing. What could
+// from read-only memory already does (lowerLoad, ops_memory.cpp): the load copies nothing.
+// It stays in the instruction list as a no-op, so the debug hook still sees the read (the
+// trace recorder reports reads of variables never written) and the budget counts it. What could
 // write the variable: a store or copy through a pointer into the same variable, one into a
 // pointer parameter that may point at a global, a call (for a global, or when the variable
 // is an argument), and any other instruction taking a pointer into it (modf, frexp).
@@ -11,6 +13,7 @@
 #include <unordered_set>
 
 #include "interpreter/decode_internal.hpp"
+#include "interpreter/exec_state.hpp"
 
 namespace pipette::interp {
 
@@ -19,6 +22,8 @@ namespace {
 bool isPointerDerivation(spv::Op op) {
   return op == spv::OpAccessChain || op == spv::OpInBoundsAccessChain || op == spv::OpCopyObject;
 }
+
+void opReadInPlace(ExecState&, const Instruction&) {}
 
 bool isView(spv::Op op) {
   return op == spv::OpCompositeExtract || op == spv::OpCopyObject || op == spv::OpCopyLogical;
@@ -116,8 +121,14 @@ bool ModuleDecoder::lowerLoadInPlace(const RawInstruction& ri) {
   Module& m = d_.module();
   const auto p = d_.staticPointer(ri.operand(3));
   if (!p || m.regOf[ri.operand(2)] != kNoReg) return false;
+  // Read-only memory is lowerLoad's, which emits nothing at all for it.
+  const auto storage = static_cast<spv::StorageClass>(d_.type(d_.typeOf(ri.operand(3))).storageClass);
+  if (storage != spv::StorageClassFunction && storage != spv::StorageClassPrivate) return false;
   m.typeOfId[ri.operand(2)] = ri.operand(1);
   m.regOf[ri.operand(2)] = *p;
+  Instruction& in = d_.emit(ri, opReadInPlace, *p);
+  in.a = *p;  // what the debug side table reads as the load's source
+  in.n = d_.type(ri.operand(1)).words;
   return true;
 }
 
