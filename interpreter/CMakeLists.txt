@@ -25,6 +25,9 @@ add_library(pipette_interpreter STATIC ${INTERPRETER_SOURCES} ${CMAKE_CURRENT_BI
 # Handlers view the register file as float, int and uint words alike. Private: Batch hands
 # the register file out as uint32_t words only, which its users convert with std::bit_cast.
 target_compile_options(pipette_interpreter PRIVATE -fno-strict-aliasing)
+# floor, ceil, trunc and round vectorize only when GCC may assume no floating-point traps
+# (the interpreter never reads the exception flags); results are unchanged, IEEE either way.
+target_compile_options(pipette_interpreter PRIVATE -fno-trapping-math)
 # The debugger's values and traces are JSON (interpreter/debug/glsl_value.hpp).
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(pipette_interpreter PUBLIC Threads::Threads nlohmann_json::nlohmann_json)
