@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "frontend/extension_prototypes.hpp"
 #include "frontend/glsl_tokens.hpp"
 #include "frontend/glslang_session.hpp"
 #include "frontend/unfolded_constants.hpp"
@@ -65,6 +66,8 @@ std::string preambleFor(const VersionDirective& version, ShaderStage stage, cons
   if (!version.es && version.number < 130 && stage == ShaderStage::Vertex)
     preamble += "#extension GL_ARB_shader_texture_lod : enable\n";
   if (!version.es && version.number < 130) preamble += integerBuiltIns(declaredFunctionNames(tokenizeGlsl(text.text())));
+  // Functions an #extension gives that glslang declares only at a later version.
+  preamble += extensionPrototypes(version, stage, text.text());
   return preamble;
 }
 

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "frontend/do_while_scope.hpp"
+#include "frontend/extension_prototypes.hpp"
 #include "frontend/float_literals.hpp"
 #include "frontend/glsl_tokens.hpp"
 #include "frontend/legacy_builtins.hpp"
@@ -120,12 +121,16 @@ LoweringPlan planLowering(const VersionDirective& version, ShaderStage stage, st
   } else if (!version.es && (!version.present || version.number < 330 || version.profile == "compatibility")) {
     plan.forceVersion = true, plan.version = std::max(330, version.number), plan.es = false;
   }
+  // An extension whose functions glslang declares only from a later version raises the parse to it.
+  if (int needed = loweringVersionForExtensions(version, stage, text); !version.es && needed > std::max(plan.version, version.number))
+    plan.forceVersion = true, plan.version = needed, plan.es = false;
   if (plan.forceVersion && version.present) plan.commentOutLine = version.line;
   std::vector<GlslToken> tokens = tokenizeGlsl(text);
   UsageScan scan = scanUsage(tokens);
   DepthModeLookups depthModes = findDepthModeLookups(tokens);
   plan.insertions = sizeUnsizedUniformArrays(tokens);
-  for (std::vector<SourceInsertion> more : {scopeDoWhileBodies(tokens), roundFloatLiterals(tokens)})
+  for (std::vector<SourceInsertion> more : {scopeDoWhileBodies(tokens), roundFloatLiterals(tokens),
+                                            hideUnknownExtensionLines(version, stage, text)})
     plan.insertions.insert(plan.insertions.end(), more.begin(), more.end());
   std::set<const LegacyBuiltin*> used;
   for (const LegacyBuiltin& b : legacyBuiltins())

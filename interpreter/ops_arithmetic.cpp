@@ -1,5 +1,6 @@
-// Arithmetic: float and integer element-wise operations, and the linear-algebra
-// instructions (dot, vector/matrix products, outer product, transpose). Matrices are
+// Arithmetic: float and integer element-wise operations, the extended integer ones (carry,
+// borrow, 64-bit products), and the linear-algebra instructions (dot, vector/matrix products,
+// outer product, transpose). Matrices are
 // column-major in the register file: element (column c, row r) is word c*rows + r.
 #include <cmath>
 #include <limits>
@@ -112,6 +113,40 @@ void opTranspose(ExecState& s, const Instruction& in) {
   });
 }
 
+// OpIAddCarry, OpISubBorrow, OpUMulExtended, OpSMulExtended: the result is a struct of two
+// members of the operands' type, flattened as member 0's components then member 1's; word w of
+// the result is `low` of component w, or `high` of component w - half.
+struct AddCarry {
+  static uint32_t low(uint32_t a, uint32_t b) { return a + b; }
+  static uint32_t high(uint32_t a, uint32_t b) { return a + b < a ? 1u : 0u; }  // wrapped: carry out
+};
+struct SubBorrow {
+  static uint32_t low(uint32_t a, uint32_t b) { return a - b; }
+  static uint32_t high(uint32_t a, uint32_t b) { return a < b ? 1u : 0u; }
+};
+struct UMulExtended {  // the 64-bit product's low and high words
+  static uint32_t low(uint32_t a, uint32_t b) { return a * b; }
+  static uint32_t high(uint32_t a, uint32_t b) { return uint32_t((uint64_t(a) * b) >> 32); }
+};
+struct SMulExtended {
+  static uint32_t low(uint32_t a, uint32_t b) { return a * b; }
+  static uint32_t high(uint32_t a, uint32_t b) {
+    int64_t product = int64_t(int32_t(a)) * int64_t(int32_t(b));
+    return uint32_t(uint64_t(product) >> 32);
+  }
+};
+
+template <class Op>
+void opExtendedPair(ExecState& s, const Instruction& in) {
+  const uint32_t* a = s.creg<uint32_t>(in.a);
+  const uint32_t* b = s.creg<uint32_t>(in.b);
+  const uint32_t half = in.n / 2;
+  writeLanes<uint32_t>(s, in.result, in.n, [=](uint32_t word, uint32_t l) {
+    size_t i = size_t(word % half) * kLanes + l;
+    return word < half ? Op::low(a[i], b[i]) : Op::high(a[i], b[i]);
+  });
+}
+
 Handler elementwiseHandler(spv::Op op) {
   switch (op) {
     case spv::OpFAdd: return binaryHandler<float, float, FAdd>;
@@ -128,6 +163,10 @@ Handler elementwiseHandler(spv::Op op) {
     case spv::OpSDiv: return binaryHandler<int32_t, int32_t, SDiv>;
     case spv::OpSRem: return binaryHandler<int32_t, int32_t, SRem>;
     case spv::OpSMod: return binaryHandler<int32_t, int32_t, SMod>;
+    case spv::OpIAddCarry: return opExtendedPair<AddCarry>;
+    case spv::OpISubBorrow: return opExtendedPair<SubBorrow>;
+    case spv::OpUMulExtended: return opExtendedPair<UMulExtended>;
+    case spv::OpSMulExtended: return opExtendedPair<SMulExtended>;
     default: return nullptr;
   }
 }

@@ -370,13 +370,15 @@ void Texture::sample(const interp::SampleRequest& req, interp::SampleResult& out
   }
 }
 
-// textureQueryLod (GLSL 4.00 8.9.1): y is lambda relative to the base level with no clamps;
-// x is the level that would be read, lambda' clamped to the mip chain (0 without mipmaps).
+// textureQueryLod (GLSL 4.00 8.9.1): y is lambda relative to the base level after the
+// sampler's LOD bias but before any clamp (ARB_texture_query_lod: "obtained after any LOD bias,
+// but prior to clamping"); x is the level that would be read, lambda' clamped to the mip chain
+// (0 without mipmaps).
 void Texture::queryLod(const interp::SampleRequest& req, interp::SampleResult& out) const {
   for (uint32_t l = 0; l < interp::kLanes; ++l) {
     if (!interp::laneIn(req.lanes, l) || !level(sampler_.baseLevel)) continue;
     const Lookup at = lookupFor(req, l);
-    float raw = unclampedLambda(req, l, at);
+    float raw = unclampedLambda(req, l, at) + sampler_.lodBias;
     float accessed = usesMipmaps(sampler_.minFilter)
                          ? std::clamp(lambda(req, l, at), 0.0f, float(maxLevel() - sampler_.baseLevel)) : 0.0f;
     out[0][l] = std::bit_cast<uint32_t>(accessed);

@@ -1,5 +1,6 @@
 // The [require] section checked against what Pipette offers, reported the way a GL driver
-// would: GLSL 1.10-4.60 (desktop only), GL 4.5 compatibility-profile limits, no extensions.
+// would: GLSL 1.10-4.60 (desktop only), GL 4.5 compatibility-profile limits, the extensions
+// Pipette implements (kExtensions in requirements.cpp).
 // Also the window size (SIZE, default 250x250) a file asks for.
 #pragma once
 #include <optional>
