@@ -122,7 +122,8 @@ LoweringPlan planLowering(const VersionDirective& version, ShaderStage stage, st
     plan.forceVersion = true, plan.version = std::max(330, version.number), plan.es = false;
   }
   // An extension whose functions glslang declares only from a later version raises the parse to it.
-  if (int needed = loweringVersionForExtensions(version, stage, text); !version.es && needed > std::max(plan.version, version.number))
+  int needed = loweringVersionForExtensions(version, stage, text);
+  if (!version.es && needed > std::max(plan.version, version.number))
     plan.forceVersion = true, plan.version = needed, plan.es = false;
   if (plan.forceVersion && version.present) plan.commentOutLine = version.line;
   std::vector<GlslToken> tokens = tokenizeGlsl(text);

@@ -24,7 +24,8 @@ struct LoweringPlan {
 };
 
 // Desktop below 330 (or no #version, or the compatibility profile) is parsed as 330 core;
-// GLSL ES 1.00 and 3.00 as 3.10 es. Legacy names, `attribute` and `varying` are macros in any
+// GLSL ES 1.00 and 3.00 as 3.10 es; higher where an enabled extension's functions need it
+// (extension_prototypes.hpp: 4.00 for derivative control, MESA integer functions). Legacy names, `attribute` and `varying` are macros in any
 // dialect, so `#version 330 core` with gl_FragColor or texture2D compiles too.
 LoweringPlan planLowering(const VersionDirective& version, ShaderStage stage, std::string_view text);
 
