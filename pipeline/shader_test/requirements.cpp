@@ -59,15 +59,17 @@ bool compareValues(double have, const std::string& op, double want) {
   return false;
 }
 
-// Extensions whose GLSL the frontend compiles and Pipette runs in full, at every #version they
-// apply to (each has piglit files in suiteA or suiteB that pass; README "Extensions"):
+// Extensions whose GLSL the frontend compiles and Pipette runs, at every #version they apply to
+// (each has piglit files in suiteA or suiteB that pass; README "Extensions"):
 //   GL_ARB_shader_bit_encoding, GL_ARB_shading_language_packing: built-in functions (core 3.30 / 4.20).
 //   GL_ARB_derivative_control: dFdxFine, dFdyCoarse, fwidthFine, ... (ops_derivative.cpp).
 //   GL_ARB_texture_query_lod: textureQueryLOD (texture.hpp's level-of-detail query).
 //   GL_ARB_texture_rg: RED/RG formats, for shaders only DEPTH_TEXTURE_MODE RED (texture.hpp).
 //   GL_EXT_shader_integer_mix: mix() choosing ints, uints and bools by a bool.
 //   GL_MESA_shader_integer_functions: ARB_gpu_shader5's integer functions (bitfieldExtract,
-//     findMSB, uaddCarry, umulExtended, frexp, ...; ops_logic.cpp, ext_glsl_std450.cpp).
+//     findMSB, uaddCarry, umulExtended, frexp, ...; ops_logic.cpp, ops_arithmetic.cpp,
+//     ext_glsl_std450.cpp). Not yet in full below GLSL 4.00: its calls do not fold to constants
+//     and its implicit int-to-uint conversions are missing (8 suiteB expectations say so).
 // Under an #version older than glslang offers a function at, extension_prototypes.cpp lets the
 // as-written check see it.
 constexpr const char* kExtensions[] = {
