@@ -17,13 +17,14 @@ packages=(
   # makes OpenGL::EGL only with libopengl-dev
   libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri
   valgrind  # bench/callgrind_interpreter.sh counts instructions with callgrind
-  nodejs chromium  # tests/browser: the grader's HTML report loaded in headless Chromium
+  nodejs chromium  # tests/browser: the grader's HTML report in headless Chromium; tests/dap: the DAP client
 )
 
 # Folders (from the repository root) holding a package-lock.json; `npm ci` installs exactly
 # what each lock file pins (npm itself is installed below when missing).
 npm_projects=(
   tests/browser  # playwright-core drives Debian's chromium over the grader's HTML report
+  tests/dap      # @vscode/debugadapter-testsupport drives `pipette dap` as VS Code would
 )
 
 case "${1:-}" in

@@ -14,4 +14,5 @@ endfunction()
 add_subdirectory(interpreter)
 add_subdirectory(frontend)
 add_subdirectory(pipeline)
+add_subdirectory(dap)      # `pipette dap` in Microsoft's DAP client (an npm project)
 add_subdirectory(scripts)  # scripts/check-dependencies.sh and its own test
