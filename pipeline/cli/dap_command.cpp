@@ -40,7 +40,9 @@ RenderInputs renderInputsOf(const LaunchArguments& a) {
   for (const auto& [name, path] : a.textures) in.textureArgs.push_back(name + "=" + path);
   checkRenderInputs(in);
   for (const LaunchArguments::Uniform& u : a.uniforms) {
-    pipeline::UniformSetting s{u.name, u.values};
+    pipeline::UniformSetting s;
+    s.name = u.name;
+    s.values = u.values;
     for (double v : u.values) s.allIntegers = s.allIntegers && v == double(int64_t(v));
     s.argument = "launch argument uniforms." + u.name;
     in.sets.push_back(s);

@@ -31,7 +31,7 @@ const tint = [1, 0.5, 0.25];
 const launchArgs = { fragmentShader: shader, size: [width, height], uniforms: { uTint: tint }, pixel };
 
 // Lines of gradient.frag.
-const L = { shadeBody: 8, call: 14, tint: 15, loopBody: 17 };
+const L = { shadeEntry: 7, shadeBody: 8, call: 14, tint: 15, loopBody: 17 };
 
 function newClient() {
   const dc = new DebugClient(pipette, 'dap', 'pipette');
@@ -103,10 +103,15 @@ test('a debug session from launch to the end', async () => {
     assert.ok(hover.variablesReference > 0);
     await assert.rejects(evaluate(dc, 'nosuchname', frames[0].id), /nosuchname/);
 
-    // stepIn: into shade(), two frames deep, its parameter is uv.x
+    // stepIn: into shade() at its definition, two frames deep, then its first line; the
+    // parameter is uv.x
     await stopAfter(dc, dc.stepInRequest({ threadId }));
     frames = await top(dc, threadId);
     assert.deepEqual(frames.map((x) => x.name), ['shade', 'main']);
+    assert.equal(frames[0].line, L.shadeEntry);
+    assert.equal(frames[1].line, L.call);
+    await stopAfter(dc, dc.stepInRequest({ threadId }));
+    frames = await top(dc, threadId);
     assert.equal(frames[0].line, L.shadeBody);
     assert.equal(f(Number((await evaluate(dc, 'x', frames[0].id)).result)), uv[0]);
 

@@ -31,7 +31,7 @@ std::vector<json> messagesIn(const std::string& out) {
   return messages;
 }
 
-struct Run {
+struct ServerRun {
   std::vector<json> messages;
   std::string log;
   int launches = 0;
@@ -42,14 +42,14 @@ struct Run {
   }
 };
 
-Run serve(const std::string& input) {
-  Run run;
+ServerRun serve(const std::string& input) {
+  ServerRun run;
   std::istringstream in(input);
   std::ostringstream out, log;
   Server server(in, out, log, [&run](const LaunchArguments& a) {
     ++run.launches;
     debugger::CaptureResult failed;
-    failed.diagnostics.push_back({frontend::Severity::Error, a.fragmentShader, 3, 5, "'nope': undeclared identifier"});
+    failed.diagnostics.push_back({frontend::Severity::Error, a.fragmentShader, 3, 5, "'nope': undeclared identifier", ""});
     return failed;
   });
   EXPECT_EQ(server.run(), 0);
@@ -59,7 +59,7 @@ Run serve(const std::string& input) {
 }
 
 TEST(DapServer, InitializeDeclaresWhatItDoes) {
-  Run r = serve(frame(request(1, "initialize", {{"adapterID", "pipette"}})));
+  ServerRun r = serve(frame(request(1, "initialize", {{"adapterID", "pipette"}})));
   const json* answer = r.responseTo(1);
   ASSERT_TRUE(answer);
   EXPECT_EQ((*answer)["success"], true);
@@ -71,7 +71,7 @@ TEST(DapServer, InitializeDeclaresWhatItDoes) {
 }
 
 TEST(DapServer, RequestsOutOfOrderAreRefusedWithAReason) {
-  Run r = serve(frame(request(1, "threads")) + frame(request(2, "initialize")) + frame(request(3, "stackTrace", {{"threadId", 1}})) +
+  ServerRun r = serve(frame(request(1, "threads")) + frame(request(2, "initialize")) + frame(request(3, "stackTrace", {{"threadId", 1}})) +
                 frame(request(4, "initialize")) + frame(request(5, "threads")) + frame(request(6, "frobnicate")));
   ASSERT_EQ(r.messages.size(), 6u);
   EXPECT_NE(r.responseTo(1)->value("message", "").find("send 'initialize' before 'threads'"), std::string::npos);
@@ -83,7 +83,7 @@ TEST(DapServer, RequestsOutOfOrderAreRefusedWithAReason) {
 }
 
 TEST(DapServer, CompileErrorIsTheLaunchErrorWithFileLineColumn) {
-  Run r = serve(frame(request(1, "initialize")) + frame(request(2, "launch", {{"fragmentShader", "/s/t.frag"}, {"pixel", {1, 2}}})));
+  ServerRun r = serve(frame(request(1, "initialize")) + frame(request(2, "launch", {{"fragmentShader", "/s/t.frag"}, {"pixel", {1, 2}}})));
   EXPECT_EQ(r.launches, 1);
   const json* answer = r.responseTo(2);
   ASSERT_TRUE(answer);
@@ -95,7 +95,7 @@ TEST(DapServer, CompileErrorIsTheLaunchErrorWithFileLineColumn) {
 }
 
 TEST(DapServer, BadLaunchArgumentsNeverReachTheLauncher) {
-  Run r = serve(frame(request(1, "initialize")) + frame(request(2, "launch", {{"fragmentShader", "/s/t.frag"}, {"size", "big"}})) +
+  ServerRun r = serve(frame(request(1, "initialize")) + frame(request(2, "launch", {{"fragmentShader", "/s/t.frag"}, {"size", "big"}})) +
                 frame(request(3, "setBreakpoints", {{"source", {{"path", "/s/t.frag"}}}, {"breakpoints", {{{"line", 4}}}}})));
   EXPECT_EQ(r.launches, 0);
   EXPECT_NE(r.responseTo(2)->value("message", "").find("'size'"), std::string::npos);
@@ -107,7 +107,7 @@ TEST(DapServer, BadLaunchArgumentsNeverReachTheLauncher) {
 TEST(DapServer, MalformedInputIsLoggedAndSkipped) {
   std::string garbage = "Content-Length: 5\r\n\r\n{oops" + std::string("Content-Length: x\r\n\r\n") +
                         frame({{"type", "event"}, {"event", "x"}}) + frame({{"seq", 7}, {"type", "request"}, {"command", 5}});
-  Run r = serve(garbage + frame(request(8, "initialize")));
+  ServerRun r = serve(garbage + frame(request(8, "initialize")));
   EXPECT_NE(r.log.find("not valid JSON"), std::string::npos) << r.log;
   EXPECT_NE(r.log.find("not a whole number"), std::string::npos) << r.log;
   EXPECT_NE(r.log.find("not a request"), std::string::npos) << r.log;
@@ -118,7 +118,7 @@ TEST(DapServer, MalformedInputIsLoggedAndSkipped) {
 }
 
 TEST(DapServer, DisconnectEndsTheServer) {
-  Run r = serve(frame(request(1, "initialize")) + frame(request(2, "disconnect")) + frame(request(3, "threads")));
+  ServerRun r = serve(frame(request(1, "initialize")) + frame(request(2, "disconnect")) + frame(request(3, "threads")));
   EXPECT_TRUE(r.responseTo(2));
   EXPECT_FALSE(r.responseTo(3));  // nothing is read after disconnect
 }
