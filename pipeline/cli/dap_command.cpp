@@ -11,7 +11,6 @@
 #include "pipeline/dap/protocol.hpp"
 #include "pipeline/dap/server.hpp"
 #include "pipeline/debugger/debug_target.hpp"
-#include "pipeline/scene/scene_file.hpp"
 
 namespace pipette::cli {
 
@@ -70,14 +69,12 @@ debugger::CaptureResult launch(const LaunchArguments& a) {
       return debugger::captureShaderTest(a.shaderTest, selectionOf(a, 0, 0));
     }
     RenderInputs in = renderInputsOf(a);
-    if (!a.scene.empty()) pipeline::loadSceneFile(a.scene);  // its SceneError, for the launch's message
-    std::optional<pipeline::Scene> scene = buildScene(in);
-    if (!scene) throw RequestError("launch: the scene file '" + a.scene + "' could not be read");
+    std::string sceneError;
+    std::optional<pipeline::Scene> scene = buildScene(in, &sceneError);
+    if (!scene) throw RequestError(sceneError);
     return debugger::captureScene(*scene, renderOptionsFor(in), selectionOf(a, scene->width, scene->height));
   } catch (const UsageError& e) {
     throw RequestError(std::string("launch: ") + e.what());
-  } catch (const pipeline::SceneError& e) {
-    throw RequestError(e.what());
   }
 }
 
