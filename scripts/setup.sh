@@ -19,13 +19,14 @@ packages=(
   valgrind  # bench/callgrind_interpreter.sh counts instructions with callgrind
   time  # /usr/bin/time: peak RSS in bench/grade_batch.sh and bench/memory_ceilings.sh
   clang libclang-rt-dev  # build-fuzz: libFuzzer, AddressSanitizer and UBSan (scripts/fuzz.sh, scripts/test-sanitizers.sh)
-  nodejs chromium  # tests/browser: the grader's HTML report loaded in headless Chromium
+  nodejs chromium  # tests/browser: the grader's HTML report in headless Chromium; tests/dap: the DAP client
 )
 
 # Folders (from the repository root) holding a package-lock.json; `npm ci` installs exactly
 # what each lock file pins (npm itself is installed below when missing).
 npm_projects=(
   tests/browser  # playwright-core drives Debian's chromium over the grader's HTML report
+  tests/dap      # @vscode/debugadapter-testsupport drives `pipette dap` as VS Code would
 )
 
 case "${1:-}" in

@@ -15,4 +15,5 @@ add_subdirectory(interpreter)
 add_subdirectory(frontend)
 add_subdirectory(pipeline)
 add_subdirectory(fuzz)     # the fuzz targets' entries and the replay of their kept inputs
+add_subdirectory(dap)      # `pipette dap` in Microsoft's DAP client (an npm project)
 add_subdirectory(scripts)  # scripts/check-dependencies.sh and its own test
