@@ -8,4 +8,5 @@ add_subdirectory(assets)
 add_subdirectory(shader_test)
 add_subdirectory(scene)
 add_subdirectory(grader)
+add_subdirectory(debugger/repl)  # until pipeline/debugger/CMakeLists.txt adds it
 add_subdirectory(cli)

@@ -12,6 +12,7 @@ packages=(
   libpng-dev libjpeg-dev libtinyobjloader-dev  # pipeline/assets: PNG, JPEG, OBJ
   libtomlplusplus-dev                          # pipeline/scene: scene files
   libcli11-dev nlohmann-json3-dev              # the command lines; pipette-bench's JSON
+  libedit-dev                                  # pipette debug: line editing and history at the REPL prompt
   piglit                                       # the piglit_suiteA conformance test's files
   # pipette-bench's llvmpipe anchor: EGL and GL headers, Mesa's EGL and llvmpipe; FindOpenGL
   # makes OpenGL::EGL only with libopengl-dev

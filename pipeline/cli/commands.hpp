@@ -33,10 +33,11 @@ Command addCompileCommand(CLI::App& app);     // compile_command.cpp
 Command addRenderCommand(CLI::App& app);      // render_command.cpp
 Command addShaderTestCommand(CLI::App& app);  // shader_test_command.cpp
 Command addGradeCommand(CLI::App& app);       // grade_command.cpp
+Command addDebugCommand(CLI::App& app);       // debug_command.cpp
 
 // Every command, in the order `pipette --help` lists them.
-inline constexpr Command (*kCommands[])(CLI::App&) = {addCompileCommand, addRenderCommand, addShaderTestCommand,
-                                                      addGradeCommand};
+inline constexpr Command (*kCommands[])(CLI::App&) = {addCompileCommand, addRenderCommand, addDebugCommand,
+                                                      addShaderTestCommand, addGradeCommand};
 
 // A command-line number: the whole text, in the C locale's notation ("1.5", "-2", "1e3").
 inline bool parseNumber(std::string_view text, double& out) {

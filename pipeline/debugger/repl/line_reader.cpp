@@ -1,0 +1,55 @@
+// The two line readers: libedit's readline() on a terminal (arrow keys, Ctrl-R, history of
+// the lines typed this session), std::getline on a script or a pipe.
+#include "pipeline/debugger/repl/line_reader.hpp"
+
+#include <cstdlib>
+#include <string>
+
+// libedit's readline-compatible interface (Debian's libedit-dev).
+#include <editline/readline.h>
+
+namespace pipette::debugger::repl {
+
+namespace {
+
+class TerminalReader : public LineReader {
+ public:
+  TerminalReader() { using_history(); }
+  std::optional<std::string> readLine(std::string_view prompt) override {
+    std::string p(prompt);
+    char* line = readline(p.c_str());
+    if (!line) return std::nullopt;  // Ctrl-D
+    std::string text(line);
+    std::free(line);
+    // Remember what was typed, but not empty lines (which repeat the last step) nor a line
+    // equal to the one before, so that Up walks through distinct commands.
+    if (text.find_first_not_of(" \t") != std::string::npos) {
+      HIST_ENTRY* last = history_length > 0 ? history_get(history_base + history_length - 1) : nullptr;
+      if (!last || text != last->line) add_history(text.c_str());
+    }
+    return text;
+  }
+  bool interactive() const override { return true; }
+};
+
+class StreamReader : public LineReader {
+ public:
+  explicit StreamReader(std::istream& in) : in_(in) {}
+  std::optional<std::string> readLine(std::string_view) override {
+    std::string line;
+    if (!std::getline(in_, line)) return std::nullopt;
+    if (!line.empty() && line.back() == '\r') line.pop_back();  // a script saved on Windows
+    return line;
+  }
+  bool interactive() const override { return false; }
+
+ private:
+  std::istream& in_;
+};
+
+}  // namespace
+
+std::unique_ptr<LineReader> makeTerminalReader() { return std::make_unique<TerminalReader>(); }
+std::unique_ptr<LineReader> makeStreamReader(std::istream& in) { return std::make_unique<StreamReader>(in); }
+
+}  // namespace pipette::debugger::repl
