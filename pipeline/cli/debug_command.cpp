@@ -88,6 +88,7 @@ dbg::CaptureResult capture(DebugArgs& a, const dbg::Selection& selection, bool& 
 
 // The commands come from --script, else from a terminal (libedit), else from the pipe.
 int runRepl(const DebugArgs& a, dbg::DebugSession& session) {
+  dbg::repl::Repl repl(session, std::cout);
   std::ifstream script;
   std::unique_ptr<dbg::repl::LineReader> reader;
   if (!a.scriptPath.empty()) {
@@ -95,11 +96,10 @@ int runRepl(const DebugArgs& a, dbg::DebugSession& session) {
     if (!script) return std::fprintf(stderr, "pipette debug: cannot read the script %s\n", a.scriptPath.c_str()), 1;
     reader = dbg::repl::makeStreamReader(script);
   } else if (isatty(STDIN_FILENO)) {
-    reader = dbg::repl::makeTerminalReader();
+    reader = dbg::repl::makeTerminalReader([&repl](std::string_view before, std::string_view) { return repl.completions(before); });
   } else {
     reader = dbg::repl::makeStreamReader(std::cin);
   }
-  dbg::repl::Repl repl(session, std::cout);
   return repl.run(*reader);
 }
 

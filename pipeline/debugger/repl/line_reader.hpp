@@ -2,11 +2,13 @@
 // (Debian's libedit), or a script or a pipe, read line by line with no prompt, so that a
 // scripted session prints only what the commands print.
 #pragma once
+#include <functional>
 #include <istream>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace pipette::debugger::repl {
 
@@ -19,7 +21,11 @@ class LineReader {
   virtual bool interactive() const = 0;
 };
 
-std::unique_ptr<LineReader> makeTerminalReader();               // libedit on the terminal
+// What Tab completes: the candidates for `word`, given the line before it ("" for the command
+// word itself, "info " for a topic, "print " for a variable).
+using Completer = std::function<std::vector<std::string>(std::string_view before, std::string_view word)>;
+
+std::unique_ptr<LineReader> makeTerminalReader(Completer complete);  // libedit on the terminal
 std::unique_ptr<LineReader> makeStreamReader(std::istream& in); // a script or a pipe
 
 }  // namespace pipette::debugger::repl

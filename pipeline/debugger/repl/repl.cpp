@@ -68,6 +68,27 @@ bool Repl::dispatch(const ParsedLine& line) {
   return true;
 }
 
+std::vector<std::string> Repl::completions(std::string_view before) const {
+  std::vector<std::string> out;
+  before = trim(before);
+  if (before.empty()) {
+    for (const CommandSpec& s : commandTable()) out.emplace_back(s.name);
+    return out;
+  }
+  ParsedLine line = parseLine(before);
+  if (!line.command) return out;
+  if (line.command->id == CommandId::Info && line.argument.empty()) {
+    for (const InfoSpec& s : infoTable()) out.emplace_back(s.name);
+  } else if (line.command->id == CommandId::Print || line.command->id == CommandId::History ||
+             line.command->id == CommandId::Break) {
+    for (ScopeKind kind : {ScopeKind::Locals, ScopeKind::Inputs, ScopeKind::Uniforms, ScopeKind::Outputs})
+      for (const NamedValue& v : session_.scope(kind)) out.push_back(v.name);
+  } else if (line.command->id == CommandId::Help) {
+    for (const CommandSpec& s : commandTable()) out.emplace_back(s.name);
+  }
+  return out;
+}
+
 void Repl::fail(const std::string& message) {
   out_ << message << "\n";
   failed_ = true;

@@ -25,6 +25,8 @@ class Repl {
   // One typed line; false when it asks to quit. `interactive`: an empty line repeats the last
   // command that moved (gdb does so at a terminal, not in a script).
   bool execute(std::string_view line, bool interactive);
+  // What Tab offers after `before`: command names, info topics, or the names in scope.
+  std::vector<std::string> completions(std::string_view before) const;
 
  private:
   bool dispatch(const ParsedLine& line);
