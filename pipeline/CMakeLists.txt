@@ -9,5 +9,4 @@ add_subdirectory(shader_test)
 add_subdirectory(scene)
 add_subdirectory(debugger)
 add_subdirectory(grader)
-add_subdirectory(debugger/repl)  # until pipeline/debugger/CMakeLists.txt adds it
 add_subdirectory(cli)

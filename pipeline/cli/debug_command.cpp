@@ -96,7 +96,8 @@ int runRepl(const DebugArgs& a, dbg::DebugSession& session) {
     if (!script) return std::fprintf(stderr, "pipette debug: cannot read the script %s\n", a.scriptPath.c_str()), 1;
     reader = dbg::repl::makeStreamReader(script);
   } else if (isatty(STDIN_FILENO)) {
-    reader = dbg::repl::makeTerminalReader([&repl](std::string_view before, std::string_view) { return repl.completions(before); });
+    reader = dbg::repl::makeTerminalReader(
+        [&repl](std::string_view before, std::string_view) { return repl.completions(before); });
   } else {
     reader = dbg::repl::makeStreamReader(std::cin);
   }

@@ -17,5 +17,5 @@ add_subdirectory(scene)
 add_subdirectory(shader_test)
 add_subdirectory(debugger)
 add_subdirectory(grader)
-add_subdirectory(debugger/repl)
+add_subdirectory(debugger/repl)  # the REPL's own pieces; tests/pipeline/debugger is the core's
 add_subdirectory(cli)

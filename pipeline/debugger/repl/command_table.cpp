@@ -27,8 +27,8 @@ constexpr CommandSpec kCommands[] = {
     {CommandId::Run, "run", "r start", "run", "go back to the start of the shader", false},
     {CommandId::Print, "print", "p inspect", "print EXPR",
      "the value of a GLSL expression here: n, light.position, v.xy, dot(n, l)", false},
-    {CommandId::Info, "info", "i", "info TOPIC", "locals, inputs, uniforms, outputs, breakpoints, quad, "
-                                                "fragments, nan, unset, counts, divergence ('help info')", false},
+    {CommandId::Info, "info", "i", "info TOPIC", "locals, inputs, uniforms, outputs, quad, nan ... ('help info')",
+     false},
     {CommandId::Backtrace, "backtrace", "bt where", "backtrace", "the calls that led here", false},
     {CommandId::List, "list", "l", "list [LINE|-]", "source around the current line (or LINE); again for more", false},
     {CommandId::History, "history", "hist", "history VAR", "every value VAR took, with its line", false},
@@ -62,6 +62,17 @@ bool hasAlias(std::string_view aliases, std::string_view word) {
   return false;
 }
 
+// closestName accepts about a third of the word's length in edits; command words are short,
+// and a swapped pair ("stpe") costs two, so a short word may be two edits away.
+std::string closestCommand(std::string_view word, const std::vector<std::string>& names) {
+  std::string closest = frontend::closestName(word, names);
+  if (!closest.empty() || word.size() < 3) return closest;
+  size_t best = 3;
+  for (const std::string& n : names)
+    if (size_t d = frontend::editDistance(word, n); d < best) best = d, closest = n;
+  return closest;
+}
+
 // Exact name or short form first; then a unique prefix of a name; else a message.
 template <class Spec>
 Lookup<Spec> lookup(std::span<const Spec> table, std::string_view word, std::string_view what,
@@ -86,7 +97,7 @@ Lookup<Spec> lookup(std::span<const Spec> table, std::string_view word, std::str
   }
   std::vector<std::string> names;
   for (const Spec& s : table) names.emplace_back(s.name);
-  std::string closest = frontend::closestName(word, names);
+  std::string closest = closestCommand(word, names);
   result.error = "unknown " + std::string(what) + " '" + std::string(word) + "'";
   if (!closest.empty()) result.error += "; did you mean '" + closest + "'?";
   result.error += " (" + std::string(listedBy) + ")";

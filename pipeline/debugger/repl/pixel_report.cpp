@@ -1,7 +1,9 @@
 // The invocation's introduction and the table of the fragments at the pixel.
 #include "pipeline/debugger/repl/pixel_report.hpp"
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdio>
 
 #include "interpreter/debug/glsl_value.hpp"
@@ -17,7 +19,7 @@ std::string formatFloat(float f) { return dbg::formatScalar(interp::ScalarKind::
 std::string fateOf(const pipeline::PixelFragment& f) {
   switch (f.fate) {
     case pipeline::FragmentFate::Written:
-      return f.final ? "passed, wrote the final colour " + formatVec4(f.after) : "passed, covered by a later fragment";
+      return f.final ? "passed, wrote the final colour " + formatColor(f.after) : "passed, covered by a later fragment";
     case pipeline::FragmentFate::DepthFailed: return "failed the depth test";
     case pipeline::FragmentFate::Discarded: return "discarded by the shader";
   }
@@ -25,6 +27,11 @@ std::string fateOf(const pipeline::PixelFragment& f) {
 }
 
 }  // namespace
+
+std::string formatColor(const glm::vec4& c) {
+  auto byte = [](float f) { return std::to_string(int(std::lround(std::clamp(f, 0.0f, 1.0f) * 255.0f))); };
+  return formatVec4(c) + " (" + byte(c.r) + ", " + byte(c.g) + ", " + byte(c.b) + ", " + byte(c.a) + " in the PNG)";
+}
 
 std::string formatVec4(const glm::vec4& v) {
   return "vec4(" + formatFloat(v.x) + ", " + formatFloat(v.y) + ", " + formatFloat(v.z) + ", " + formatFloat(v.w) + ")";

@@ -14,5 +14,8 @@ std::string describeInvocation(const Capture& capture);
 std::string describeFragments(const Capture& capture);
 // "vec4(0.8, 0.2, 0.1, 1.0)", as GLSL writes it.
 std::string formatVec4(const glm::vec4& v);
+// A colour the renderer wrote: the vec4 and the PNG's bytes an image viewer shows,
+// "vec4(0.34509805, 0.2509804, 0.78039217, 1.0) (88, 64, 199, 255 in the PNG)".
+std::string formatColor(const glm::vec4& c);
 
 }  // namespace pipette::debugger::repl

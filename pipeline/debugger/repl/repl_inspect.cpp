@@ -13,6 +13,16 @@ namespace pipette::debugger::repl {
 
 namespace dbg = pipette::interp::debug;
 
+namespace {
+
+// "phong.frag" of "shaders/examples/phong.frag": short enough for a table.
+std::string fileName(const std::string& path) {
+  size_t slash = path.rfind('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+}  // namespace
+
 void Repl::print(std::string_view expression) {
   if (expression.empty()) return fail("print takes a GLSL expression, like: print n, print dot(n, l), print light.color.rgb");
   dbg::Evaluation e = session_.evaluate(expression);
@@ -60,7 +70,7 @@ void Repl::showScope(ScopeKind kind, std::string_view empty) {
   }
   if (kind == ScopeKind::Outputs && session_.atEnd() && session_.capture().stage == Stage::Fragment) {
     const Written& w = session_.capture().written;
-    if (w.kind == Written::Kind::Color) out_ << "the renderer wrote " << formatVec4(w.color) << " to the pixel\n";
+    if (w.kind == Written::Kind::Color) out_ << "the renderer wrote " << formatColor(w.color) << "\n";
   }
 }
 
@@ -110,19 +120,22 @@ void Repl::history(std::string_view name) {
     out_ << name << " was never written in this run\n";
     return;
   }
-  out_ << name << " took " << items.size() << (items.size() == 1 ? " value" : " values") << " (=> the latest by now):\n";
+  out_ << name << " took " << items.size() << (items.size() == 1 ? " value" : " values")
+     << (session_.step() > items.front().step ? " (=> the one it holds here):\n" : ":\n");
   // The latest change made before the current step: the value the variable holds here.
   uint32_t here = session_.step();
   size_t latest = items.size();
   for (size_t i = 0; i < items.size(); ++i)
     if (items[i].step < here) latest = i;
+  int width = int(std::to_string(items.size()).size());
   for (size_t i = 0; i < items.size(); ++i) {
     const HistoryItem& h = items[i];
-    std::string where = h.path + ":" + std::to_string(h.line);
-    if (h.iteration > 1) where += " (time " + std::to_string(h.iteration) + ")";
-    out_ << (i == latest ? "=> " : "   ") << where;
-    out_ << std::string(where.size() < 26 ? 26 - where.size() : 1, ' ');
-    out_ << name << h.part << " written: " << name << " = " << dbg::formatValue(h.value, 16) << "\n";
+    std::string where = fileName(h.path) + ":" + std::to_string(h.line);
+    char number[32];
+    std::snprintf(number, sizeof number, "%*zu  ", width, i + 1);
+    out_ << (i == latest ? "=> " : "   ") << number << where << "  " << name << " = " << dbg::formatValue(h.value, 16);
+    if (!h.part.empty()) out_ << "    (" << name << h.part << " written)";
+    out_ << "\n";
   }
 }
 
@@ -157,7 +170,8 @@ void Repl::showQuad() {
     if (q.notRun) notes += ", not run";
     else if (q.together && !q.current) notes += ", running with you";
     char row[160];
-    std::snprintf(row, sizeof row, "%s%4u  %-23s  %s", q.current ? "=> " : "   ", q.index, coord, q.location.c_str());
+    std::snprintf(row, sizeof row, "%s%4u  %-23s  %s", q.current ? "=> " : "   ", q.index, coord,
+                  fileName(q.location).c_str());
     out_ << row << notes << "\n";
   }
 }

@@ -114,7 +114,7 @@ void Repl::showEnd() {
   out_ << "the invocation has ended (" << session_.outcome() << ")";
   switch (c.written.kind) {
     case Written::Kind::Color:
-      out_ << "; the renderer wrote " << formatVec4(c.written.color) << " to the pixel\n";
+      out_ << "; the renderer wrote " << formatColor(c.written.color) << "\n";
       break;
     case Written::Kind::Discarded: out_ << "; it was discarded, so nothing was written to the pixel\n"; break;
     case Written::Kind::DepthFailed:

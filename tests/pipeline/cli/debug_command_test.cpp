@@ -113,7 +113,7 @@ TEST(DebugCommand, BackAndReverseContinue) {
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_HAS(r.out, "Breakpoint 1, main() at ");
   EXPECT_HAS(r.out, "shade = " + glsl(p.shade) + "\n");
-  EXPECT_HAS(r.out, "=> 17      float shade");  // back from 18
+  EXPECT_HAS(r.out, "=> 17    float shade");  // back from 18
   EXPECT_HAS(r.out, "the invocation has ended (returned)");
   EXPECT_HAS(r.out, "fragColor = vec4(" + glsl(p.shade) + ", 0.25, " + glsl(p.fragY / 16.0f) + ", 1.0)");
   // Backwards from the end: line 18 first, then the last time line 14 ran with i == 3.
@@ -201,7 +201,7 @@ TEST(DebugCommand, CommandLineMistakesExitTwo) {
 TEST(DebugCommand, CompileErrorsNameFileLineAndColumn) {
   CliRun r = runPipette("debug tests/pipeline/cli/debug/broken.frag --pixel 1,1 --script /dev/null");
   EXPECT_EQ(r.status, 1) << r.out;
-  EXPECT_HAS(r.out, "broken.frag:6:");
+  EXPECT_HAS(r.out, "broken.frag:5:39: error: missing ';'");
 }
 
 TEST(DebugCommand, TraceHoldsTheOutputsTheRendererWrote) {
