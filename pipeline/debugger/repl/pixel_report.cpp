@@ -19,7 +19,7 @@ std::string formatFloat(float f) { return dbg::formatScalar(interp::ScalarKind::
 std::string fateOf(const pipeline::PixelFragment& f) {
   switch (f.fate) {
     case pipeline::FragmentFate::Written:
-      return f.final ? "passed, wrote the final colour " + formatColor(f.after) : "passed, covered by a later fragment";
+      return f.final ? "passed, wrote the final colour" : "passed, covered by a later fragment";
     case pipeline::FragmentFate::DepthFailed: return "failed the depth test";
     case pipeline::FragmentFate::Discarded: return "discarded by the shader";
   }
@@ -49,6 +49,8 @@ std::string describeFragments(const Capture& c) {
                   f.draw, f.primitive, formatFloat(f.depth).c_str(), f.frontFacing ? "front" : "back");
     out += row + fateOf(f) + "\n";
   }
+  for (const pipeline::PixelFragment& f : c.fragments)
+    if (f.final) out += "the pixel's final colour: " + formatColor(f.after) + "\n";
   return out;
 }
 
