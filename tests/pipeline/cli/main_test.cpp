@@ -27,7 +27,7 @@ TEST(CommandLine, NoCommandPrintsTheHelpAndExits2) {
 TEST(CommandLine, MisspeltCommandGetsTheClosestOne) {
   expectUsageError("rendr shaders/examples/phong.vert shaders/examples/phong.frag",
                    "pipette: unknown command 'rendr'; did you mean 'render'?");
-  expectUsageError("rendr", "(the commands: compile render shader-test grade;");
+  expectUsageError("rendr", "(the commands: compile render debug shader-test grade;");
   expectUsageError("paint", "unknown command 'paint'\n");  // no suggestion that far off
   expectUsageError("--verbose render", "pipette: unknown option '--verbose'");
 }
