@@ -197,8 +197,8 @@ Command addShaderTestCommand(CLI::App& app) {
       ->type_name("FILE");
   c->add_flag("-v,--verbose", o->verbose, "print every result and the compiler output of failures");
   c->add_flag("--allow-unchecked", o->allowUnchecked,
-              "pass a file whose [test] checks nothing (no probe, no link success/error),\nwith a warning, as "
-              "piglit does (default: an error)");
+              "piglit's leniency, each with a warning: pass a file whose [test] checks\nnothing (no probe, no link "
+              "success/error), and take a uniform line with\ntoo few or too many values (default: both are errors)");
   return {c, [o] { return runShaderTest(*o); }};
 }
 

@@ -42,8 +42,9 @@ std::optional<UniformType> parseType(const std::string& t) {
 // in shader_runner, whatever its array held), and an extra one was meant for something else.
 std::optional<std::string> parseNumbers(const TestCommand& c, const UniformType& type, std::vector<float>& f,
                                         std::vector<int32_t>& i) {
-  const std::vector<std::string>& words = c.valueWords;
-  if (words.size() != size_t(type.count)) return uniformCountError(c);
+  // (A wrong count reaches here only with piglit's leniency: the runner refuses it otherwise.)
+  std::vector<std::string> words = c.valueWords;
+  words.resize(size_t(type.count), "0");
   for (const std::string& word : words) {
     const char* s = word.c_str();
     char* end = nullptr;

@@ -32,6 +32,25 @@ bool checksSomething(const ShaderTestFile& file) {
   return false;
 }
 
+// The first [test] line whose uniform has the wrong number of values.
+int firstMismatchLine(const ShaderTestFile& file) {
+  for (const TestCommand& c : file.commands)
+    if (!c.countMismatch.empty()) return c.line;
+  return 0;
+}
+
+// Uniform lines with the wrong number of values: the first one's message (an error), or, with
+// piglit's leniency, none and a warning for each.
+std::optional<std::string> countMismatches(const ShaderTestFile& file, const RunOptions& options, TestResult& result) {
+  for (const TestCommand& c : file.commands) {
+    if (c.countMismatch.empty()) continue;
+    if (!options.allowUnchecked) return c.countMismatch;
+    result.warnings.push_back("line " + std::to_string(c.line) + ": " + c.countMismatch +
+                              " (as piglit does, a missing component is 0 and an extra one is ignored)");
+  }
+  return std::nullopt;
+}
+
 void runParsed(const ShaderTestFile& file, const RunOptions& options, TestResult& result) {
   // (Denormals are flushed while shaders run by interp::Batch itself, as on GPUs.)
   if (file.shaders.empty() && file.commands.empty() && file.unsupportedSections.empty()) {
@@ -77,6 +96,9 @@ TestResult runShaderTestText(const std::string& path, const std::string& text, c
     } else if (parsed.error) {
       result.status = TestStatus::Error;
       result.message = parsed.error->format();
+    } else if (std::optional<std::string> mismatch = countMismatches(*parsed.file, options, result)) {
+      result.status = TestStatus::Error;
+      result.message = ParseError{path, firstMismatchLine(*parsed.file), *mismatch}.format();
     } else {
       runParsed(*parsed.file, options, result);
     }

@@ -157,8 +157,10 @@ Result parseUniform(const Line& l, TestCommand* c) {
   c->typeName = l.w[1];
   c->name = l.w[2];
   c->valueWords = l.from(3);
-  // A wrong count is the file's mistake, reported with its line before anything runs.
-  return uniformCountError(*c);
+  // A wrong count is the file's mistake; the runner reports it with its line before anything
+  // runs (or, with piglit's leniency, warns).
+  c->countMismatch = uniformCountError(*c).value_or("");
+  return std::nullopt;
 }
 
 // clear | clear color r g b a | clear depth d

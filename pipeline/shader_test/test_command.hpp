@@ -52,6 +52,10 @@ struct TestCommand {
   std::string mode;                 // draw arrays mode, shade model, texture kind, ...
   std::string typeName, name;       // uniform type and name
   std::vector<std::string> valueWords;  // uniform values as written (ints, uints, floats)
+  // A uniform line with too few or too many values for its type: the message. The runner makes
+  // it an error with its line, or with piglit's leniency (RunOptions::allowUnchecked) a warning,
+  // the missing components 0 and the extra ones ignored, as shader_runner behaves.
+  std::string countMismatch;
   ProbeSpec probe;
 };
 

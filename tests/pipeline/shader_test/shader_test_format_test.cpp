@@ -33,6 +33,19 @@ TEST(ShaderTestFormat, UniformLineWithTooFewOrTooManyValuesIsAnErrorWithItsLine)
   EXPECT_EQ(right.status, TestStatus::Pass) << right.message;
 }
 
+// piglit's own files (suiteA has two) give a vec4 three values and pass under shader_runner:
+// with piglit's leniency the line is taken, the missing component 0, with a warning.
+TEST(ShaderTestFormat, PiglitLeniencyTakesAShortUniformLineWithAWarning) {
+  RunOptions lenient;
+  lenient.allowUnchecked = true;
+  TestResult r = runShaderTestText("few.shader_test", kGreenTest + "uniform vec4 tint 0 1 0\ndraw rect -1 -1 2 2\nprobe all rgba 0 1 0 0\n",
+                                   lenient);
+  EXPECT_EQ(r.status, TestStatus::Pass) << r.message;
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_EQ(r.warnings[0], "line 13: uniform vec4 tint takes 4 values, and the line gives 3 (as piglit does, a missing "
+                           "component is 0 and an extra one is ignored)");
+}
+
 TEST(ShaderTestFormat, ShaderFileSectionsLoadTheFileBesideTheTest) {
   TestResult r = runShaderTestFile(casePath("shader-files/uses-files.shader_test"));
   EXPECT_EQ(r.status, TestStatus::Pass) << r.message << r.diagnostics;
