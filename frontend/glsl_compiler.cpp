@@ -15,8 +15,9 @@
 #include "frontend/as_written_check.hpp"
 #include "frontend/ast_facts.hpp"
 #include "frontend/glsl_tokens.hpp"
-#include "frontend/integer_division.hpp"
 #include "frontend/glslang_session.hpp"
+#include "frontend/implementation_limits.hpp"
+#include "frontend/integer_division.hpp"
 #include "frontend/large_stack_thread.hpp"
 #include "frontend/legacy_builtins.hpp"
 #include "frontend/macro_guard.hpp"
@@ -218,7 +219,8 @@ void compileInto(const ShaderSource& src, const CompileOptions& options, Compile
   std::vector<Diagnostic> outputs = checkOutputWrites(facts, out.reflection, src.stage, source, src.path);
   std::vector<Diagnostic> divisions =
       findTruncatingDivisions(*session.intermediate(), source, parsed.plan->insertions, src.path);
-  for (const std::vector<Diagnostic>* more : {&outputs, &divisions})
+  std::vector<Diagnostic> limits = checkImplementationLimits(out.reflection, src.stage, src.path);
+  for (const std::vector<Diagnostic>* more : {&outputs, &divisions, &limits})
     out.diagnostics.insert(out.diagnostics.end(), more->begin(), more->end());
   out.ok = !hasErrors(out.diagnostics);
 }

@@ -5,6 +5,8 @@
 #include <spirv/unified1/spirv.hpp>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstring>
 #include <set>
 #include <vector>
 
@@ -26,7 +28,8 @@ std::vector<uint32_t> withoutNames(std::span<const uint32_t> words) {
   return out;
 }
 
-std::optional<Diagnostic> validateIn(spv_target_env env, std::span<const uint32_t> words, const std::string& path) {
+// The validator's messages (each "\n  (word N) text"), or nothing when `words` are valid.
+std::optional<std::string> validatorMessages(spv_target_env env, std::span<const uint32_t> words) {
   spvtools::SpirvTools tools(env);
   std::string messages;
   tools.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t& pos, const char* text) {
@@ -35,11 +38,17 @@ std::optional<Diagnostic> validateIn(spv_target_env env, std::span<const uint32_
   spvtools::ValidatorOptions options;
   std::vector<uint32_t> unnamed = withoutNames(words);
   if (tools.Validate(unnamed.data(), unnamed.size(), options)) return std::nullopt;
+  return messages;
+}
+
+std::optional<Diagnostic> validateIn(spv_target_env env, std::span<const uint32_t> words, const std::string& path) {
+  std::optional<std::string> messages = validatorMessages(env, words);
+  if (!messages) return std::nullopt;
   Diagnostic d;
   d.severity = Severity::Error;
   d.file = path;
   d.message = "internal error: the SPIR-V Pipette generated does not validate (please report this "
-              "with the shader):" + messages;
+              "with the shader):" + *messages;
   return d;
 }
 
@@ -67,6 +76,25 @@ std::optional<Diagnostic> validateSpirv(std::span<const uint32_t> words, const s
 
 std::optional<Diagnostic> validateSpirvForOpenGl(std::span<const uint32_t> words, const std::string& path) {
   return validateIn(SPV_ENV_OPENGL_4_5, words, path);
+}
+
+std::optional<std::string> spirvModuleProblem(std::span<const uint8_t> bytes, std::vector<uint32_t>& words) {
+  constexpr uint32_t kMagic = 0x07230203;
+  if (bytes.empty()) return "the file is empty; a SPIR-V module starts with the magic number 0x07230203";
+  if (bytes.size() % 4 != 0)
+    return "the file is " + std::to_string(bytes.size()) + " bytes, not a whole number of 32-bit words (cut short?)";
+  words.resize(bytes.size() / 4);
+  std::memcpy(words.data(), bytes.data(), bytes.size());
+  if (words[0] != kMagic) {
+    char found[16];
+    std::snprintf(found, sizeof found, "0x%08x", words[0]);
+    return std::string("byte 0: the magic number is ") + found + ", not SPIR-V's 0x07230203 (not a SPIR-V module)";
+  }
+  if (words.size() < 5) return "the file has " + std::to_string(words.size()) + " words, fewer than SPIR-V's 5-word header (cut short?)";
+  if (words.size() == 5) return "the module has a header and no instructions (cut short?)";
+  if (std::optional<std::string> messages = validatorMessages(SPV_ENV_OPENGL_4_5, words))
+    return "the module does not pass SPIR-V validation (OpenGL 4.5 rules):" + *messages;
+  return std::nullopt;
 }
 
 }  // namespace pipette::frontend

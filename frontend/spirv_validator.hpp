@@ -5,6 +5,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "frontend/diagnostic.hpp"
 
@@ -23,5 +24,10 @@ std::optional<Diagnostic> validateSpirv(std::span<const uint32_t> words, const s
 // Validates for OpenGL 4.5 (GL_ARB_gl_spirv) rules, which allow OriginLowerLeft: the check that
 // runs on the words the frontend finally hands out.
 std::optional<Diagnostic> validateSpirvForOpenGl(std::span<const uint32_t> words, const std::string& path);
+
+// A SPIR-V file given by the user (`pipette compile --spirv`): why `bytes` are not a module
+// Pipette can load (empty, not whole words, wrong magic number, cut short, or failing the
+// validator, whose messages name the word), or nothing, with the module in `words`.
+std::optional<std::string> spirvModuleProblem(std::span<const uint8_t> bytes, std::vector<uint32_t>& words);
 
 }  // namespace pipette::frontend

@@ -5,8 +5,26 @@ namespace pipette::pipeline {
 
 namespace {
 
-// A module the interpreter refuses becomes a diagnostic at the refused instruction's line.
-bool decodeInto(const frontend::CompiledShader& shader, std::shared_ptr<const interp::Module>& out,
+// GL uniforms belong to the program, not to a stage: an initializer written in one stage is
+// the starting value of the same uniform declared (without one) in the other.
+void shareUniformInitializers(frontend::Reflection& a, frontend::Reflection& b) {
+  auto missing = [](const frontend::Reflection& r, const std::string& name) {
+    for (const frontend::UniformInitializer& i : r.uniformInitializers)
+      if (i.name == name) return false;
+    return true;
+  };
+  std::vector<frontend::UniformInitializer> toA, toB;
+  for (const frontend::UniformInitializer& i : b.uniformInitializers)
+    if (missing(a, i.name)) toA.push_back(i);
+  for (const frontend::UniformInitializer& i : a.uniformInitializers)
+    if (missing(b, i.name)) toB.push_back(i);
+  a.uniformInitializers.insert(a.uniformInitializers.end(), toA.begin(), toA.end());
+  b.uniformInitializers.insert(b.uniformInitializers.end(), toB.begin(), toB.end());
+}
+
+}  // namespace
+
+bool decodeShader(const frontend::CompiledShader& shader, std::shared_ptr<const interp::Module>& out,
                 std::vector<frontend::Diagnostic>& diagnostics) {
   interp::DecodeResult r = interp::decodeModule(shader.spirv);
   if (r.error) {
@@ -37,25 +55,6 @@ bool decodeInto(const frontend::CompiledShader& shader, std::shared_ptr<const in
   return true;
 }
 
-// GL uniforms belong to the program, not to a stage: an initializer written in one stage is
-// the starting value of the same uniform declared (without one) in the other.
-void shareUniformInitializers(frontend::Reflection& a, frontend::Reflection& b) {
-  auto missing = [](const frontend::Reflection& r, const std::string& name) {
-    for (const frontend::UniformInitializer& i : r.uniformInitializers)
-      if (i.name == name) return false;
-    return true;
-  };
-  std::vector<frontend::UniformInitializer> toA, toB;
-  for (const frontend::UniformInitializer& i : b.uniformInitializers)
-    if (missing(a, i.name)) toA.push_back(i);
-  for (const frontend::UniformInitializer& i : a.uniformInitializers)
-    if (missing(b, i.name)) toB.push_back(i);
-  a.uniformInitializers.insert(a.uniformInitializers.end(), toA.begin(), toA.end());
-  b.uniformInitializers.insert(b.uniformInitializers.end(), toB.begin(), toB.end());
-}
-
-}  // namespace
-
 ProgramResult buildProgram(const frontend::ShaderSource& vertex, const frontend::ShaderSource& fragment,
                            const frontend::CompileOptions& options) {
   ProgramResult result;
@@ -72,8 +71,8 @@ ProgramResult buildProgram(const frontend::ShaderSource& vertex, const frontend:
   p.link = frontend::linkStages(p.vertexShader, p.fragmentShader);
   append(p.link.diagnostics);
   if (!p.link.ok) return result;
-  bool decoded = decodeInto(p.vertexShader, p.vertex, result.diagnostics);
-  decoded = decodeInto(p.fragmentShader, p.fragment, result.diagnostics) && decoded;
+  bool decoded = decodeShader(p.vertexShader, p.vertex, result.diagnostics);
+  decoded = decodeShader(p.fragmentShader, p.fragment, result.diagnostics) && decoded;
   if (!decoded) return result;
   result.program = std::move(p);
   return result;

@@ -25,6 +25,11 @@ struct ProgramResult {
   bool ok() const { return program.has_value(); }
 };
 
+// Decodes one compiled stage into `out`; a module the interpreter refuses (an opcode or
+// capability Pipette does not implement) becomes a diagnostic at the refused instruction's line.
+bool decodeShader(const frontend::CompiledShader& shader, std::shared_ptr<const interp::Module>& out,
+                  std::vector<frontend::Diagnostic>& diagnostics);
+
 ProgramResult buildProgram(const frontend::ShaderSource& vertex, const frontend::ShaderSource& fragment,
                            const frontend::CompileOptions& options = {});
 

@@ -12,6 +12,8 @@
 
 #include <png.h>
 
+#include "pipeline/image_limits.hpp"
+
 namespace pipette::pipeline {
 namespace {
 
@@ -106,6 +108,12 @@ bool readRows(FILE* file, PngImage& image, std::vector<uint8_t>& raw, std::vecto
   png_read_info(png, info);
   image.width = png_get_image_width(png, info);
   image.height = png_get_image_height(png, info);
+  // The header says how much to allocate; refuse a claim past the limit before believing it.
+  if (std::optional<std::string> problem = imageSizeProblem(image.width, image.height)) {
+    std::snprintf(state.message, sizeof state.message, "the header claims %s", problem->c_str());
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
   image.bitDepth = png_get_bit_depth(png, info) == 16 ? 16 : 8;
   expandToRgba(png, info);
   size_t rowBytes = size_t(image.width) * 4 * (image.bitDepth / 8);

@@ -10,6 +10,8 @@
 
 #include <jpeglib.h>
 
+#include "pipeline/image_limits.hpp"
+
 namespace pipette::pipeline {
 
 namespace {
@@ -33,6 +35,11 @@ bool decode(std::FILE* file, jpeg_decompress_struct& info, JpegError& error, Png
   jpeg_create_decompress(&info);
   jpeg_stdio_src(&info, file);
   jpeg_read_header(&info, TRUE);
+  // The frame header says how much to allocate; refuse a claim past the limit first.
+  if (std::optional<std::string> problem = imageSizeProblem(info.image_width, info.image_height)) {
+    std::snprintf(error.message, sizeof error.message, "the header claims %s", problem->c_str());
+    return false;
+  }
   info.out_color_space = info.num_components == 1 ? JCS_GRAYSCALE : JCS_RGB;
   jpeg_start_decompress(&info);
   image.width = info.output_width;

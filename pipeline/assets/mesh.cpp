@@ -12,6 +12,8 @@
 #include <glm/geometric.hpp>
 #include <tiny_obj_loader.h>
 
+#include "pipeline/assets/obj_check.hpp"
+
 namespace pipette::pipeline {
 namespace {
 
@@ -120,6 +122,7 @@ std::string prefixed(const std::string& path, std::string message) {
 
 Mesh loadObj(const std::string& path) {
   std::string text = readText(path);
+  checkObjText(path, text);
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;

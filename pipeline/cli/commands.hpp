@@ -4,11 +4,13 @@
 // command is its file, its declaration and its entry in kCommands below.
 #pragma once
 #include <charconv>
+#include <cmath>
 #include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include <CLI/CLI.hpp>
 
@@ -29,6 +31,23 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The stage a shader file's extension names when Pipette does not run that stage ("geometry"
+// for .geom), or nullptr: such a file is refused by name instead of "cannot tell the stage".
+inline const char* unsupportedStageOf(std::string_view path) {
+  const std::string_view ext = path.substr(path.rfind('.') == std::string_view::npos ? path.size() : path.rfind('.'));
+  static constexpr std::pair<std::string_view, const char*> kStages[] = {
+      {".geom", "geometry"}, {".gs", "geometry"}, {".gsh", "geometry"}, {".tesc", "tessellation control"},
+      {".tese", "tessellation evaluation"}, {".comp", "compute"}, {".cs", "compute"}, {".mesh", "mesh"},
+      {".task", "task"}, {".rgen", "ray generation"}, {".rchit", "ray tracing"}, {".rmiss", "ray tracing"}};
+  for (auto [extension, stage] : kStages)
+    if (ext == extension) return stage;
+  return nullptr;
+}
+
+inline std::string unsupportedStageMessage(const std::string& path, const char* stage) {
+  return path + ": " + stage + " shaders are not supported; Pipette runs vertex and fragment shaders only";
+}
+
 Command addCompileCommand(CLI::App& app);     // compile_command.cpp
 Command addRenderCommand(CLI::App& app);      // render_command.cpp
 Command addShaderTestCommand(CLI::App& app);  // shader_test_command.cpp
@@ -43,7 +62,8 @@ inline bool parseNumber(std::string_view text, double& out) {
   if (text.empty()) return false;
   const char* end = text.data() + text.size();
   auto [ptr, ec] = std::from_chars(text.data(), end, out);
-  return ec == std::errc() && ptr == end;
+  // from_chars reads "nan" and "inf"; no option of Pipette's means either.
+  return ec == std::errc() && ptr == end && std::isfinite(out);
 }
 
 // A whole number from `min` to `max` (a thread or job count), else nothing.

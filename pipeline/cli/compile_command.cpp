@@ -1,7 +1,10 @@
 // `pipette compile FILE [FILE] [--stage vert|frag] [--disasm] [--reflect] [--optimize]`:
-// compiles one shader, or a vertex + fragment pair which is also link-checked; diagnostics go to
-// stderr in clang style; exit 1 on any error in the shaders, 2 on a bad command line.
+// compiles one shader, or a vertex + fragment pair which is also link-checked, and loads each
+// into the interpreter (which refuses what Pipette cannot run); `--spirv FILE.spv` checks a
+// SPIR-V binary the same way. Diagnostics go to stderr in clang style; exit 1 on any error in
+// the shaders, 2 on a bad command line.
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -12,6 +15,9 @@
 #include "frontend/glsl_compiler.hpp"
 #include "frontend/reflection.hpp"
 #include "frontend/spirv_disassembly.hpp"
+#include "frontend/spirv_validator.hpp"
+#include "interpreter/module.hpp"
+#include "pipeline/program.hpp"
 #include "frontend/stage_linker.hpp"
 #include "pipeline/cli/commands.hpp"
 
@@ -31,7 +37,7 @@ struct CompileArgs {
   std::vector<std::string> files;
   std::string stageName;
   std::optional<fe::ShaderStage> stage;
-  bool disasm = false, reflect = false, optimize = false;
+  bool disasm = false, reflect = false, optimize = false, spirv = false;
 };
 
 // Stage of file `index`: its extension, else --stage, else (for a pair) vertex then fragment.
@@ -52,6 +58,12 @@ void checkArgs(CompileArgs& a) {
     a.stage = fe::stageFromName(a.stageName);
     if (!a.stage) throw UsageError("--stage takes 'vert' or 'frag', not '" + a.stageName + "'");
   }
+  if (a.spirv) {
+    if (a.files.size() != 1) throw UsageError("--spirv takes one SPIR-V file (got " + std::to_string(a.files.size()) + ")");
+    return;
+  }
+  for (const std::string& file : a.files)
+    if (const char* stage = unsupportedStageOf(file)) throw UsageError(unsupportedStageMessage(file, stage));
   for (size_t i = 0; i < a.files.size(); ++i)
     if (!stageFor(a, i))
       throw UsageError(a.files[i] + ": cannot tell the shader stage from the file name; use --stage vert or --stage frag");
@@ -61,6 +73,8 @@ void checkArgs(CompileArgs& a) {
 }
 
 std::optional<std::string> readFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return std::nullopt;  // opens, and reads as empty
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
   std::stringstream s;
@@ -79,8 +93,37 @@ bool compileOne(const CompileArgs& a, size_t index, fe::CompiledShader& out) {
   fe::CompileOptions options;
   options.optimize = a.optimize;
   out = fe::compileShader({path, *text, *stageFor(a, index)}, options);
+  // What compiles but Pipette cannot run (doubles, atomics, image stores) is refused here as
+  // `pipette render` would refuse it, at the line that uses it.
+  std::shared_ptr<const pipette::interp::Module> module;
+  if (out.ok && !pipette::pipeline::decodeShader(out, module, out.diagnostics)) out.ok = false;
   std::fputs(fe::formatDiagnostics(out.diagnostics).c_str(), stderr);
   return out.ok;
+}
+
+// A SPIR-V binary given as a file: whole words, the magic number, the validator, then the
+// interpreter's decoder, which refuses what Pipette cannot run. Exit 0 ("ok") or 1.
+int checkSpirvFile(const CompileArgs& a) {
+  const std::string& path = a.files[0];
+  std::optional<std::string> bytes = readFile(path);
+  if (!bytes) {
+    std::fprintf(stderr, "%s: error: cannot read the file (does it exist, and may you read it?)\n", path.c_str());
+    return 1;
+  }
+  std::vector<uint32_t> words;
+  const auto* data = reinterpret_cast<const uint8_t*>(bytes->data());
+  if (std::optional<std::string> problem = fe::spirvModuleProblem({data, bytes->size()}, words)) {
+    std::fprintf(stderr, "%s: error: %s\n", path.c_str(), problem->c_str());
+    return 1;
+  }
+  pipette::interp::DecodeResult decoded = pipette::interp::decodeModule(words);
+  if (decoded.error) {
+    std::fprintf(stderr, "%s: error: Pipette cannot run this module: %s\n", path.c_str(), decoded.error->message.c_str());
+    return 1;
+  }
+  if (a.disasm) std::printf("; %s\n%s", path.c_str(), fe::disassembleSpirv(words).c_str());
+  else std::printf("ok\n");
+  return 0;
 }
 
 void printLinks(const fe::LinkResult& link) {
@@ -95,6 +138,7 @@ void printLinks(const fe::LinkResult& link) {
 
 int runCompile(CompileArgs& a) {
   checkArgs(a);
+  if (a.spirv) return checkSpirvFile(a);
   std::vector<fe::CompiledShader> shaders(a.files.size());
   bool ok = true;
   for (size_t i = 0; i < a.files.size(); ++i) ok = compileOne(a, i, shaders[i]) && ok;
@@ -126,6 +170,7 @@ Command addCompileCommand(CLI::App& app) {
   c->add_option("--stage", a->stageName, "the stage of a file whose extension does not tell it")->type_name("vert|frag");
   c->add_flag("--disasm", a->disasm, "print the SPIR-V disassembly");
   c->add_flag("--reflect", a->reflect, "print inputs, outputs, uniforms (with offsets) and samplers");
+  c->add_flag("--spirv", a->spirv, "FILE is a SPIR-V binary (.spv): validate it and load it as Pipette would");
   c->add_flag("--optimize", a->optimize, "run spirv-opt's performance passes (as `pipette render` may)");
   return {c, [a] { return runCompile(*a); }};
 }

@@ -5,6 +5,7 @@
 // on any error, 2 on a bad command line.
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -14,7 +15,9 @@
 
 #include "frontend/shader_source.hpp"
 #include "pipeline/assets/image_io.hpp"
+#include "pipeline/image_limits.hpp"
 #include "pipeline/cli/commands.hpp"
+#include "pipeline/cli/output_file.hpp"
 #include "pipeline/scene/demo.hpp"
 #include "pipeline/scene/scene_file.hpp"
 #include "pipeline/scene/scene_presets.hpp"
@@ -44,7 +47,7 @@ struct RenderArgs {
   std::string output, depthPath, wireframePath, overdrawPath, meshName;
   std::string sizeText, timeText, mouseText, threadsText, filter, wrap;
   std::vector<std::string> setTexts, textureArgs;
-  bool optimize = false, listUniforms = false;
+  bool optimize = false, listUniforms = false, force = false;
   // Checked:
   std::vector<std::string> files, images;  // shader or scene files; positional images
   std::optional<std::pair<uint32_t, uint32_t>> size;
@@ -80,10 +83,14 @@ pl::UniformSetting parseSet(const std::string& text) {
 std::pair<uint32_t, uint32_t> parseSize(const std::string& text) {
   size_t x = text.find_first_of("xX");
   double w = 0, h = 0;
-  if (x == std::string::npos || !parseNumber(text.substr(0, x), w) || !parseNumber(text.substr(x + 1), h) ||
-      w != double(int64_t(w)) || h != double(int64_t(h)))
+  if (x == std::string::npos || !parseNumber(text.substr(0, x), w) || !parseNumber(text.substr(x + 1), h))
     throw UsageError("--size takes WIDTHxHEIGHT in pixels, like --size 800x600 (got '" + text + "')");
+  // The range first: only then may the sides be cast to integers to see that they are whole.
   if (w < 1 || h < 1 || w > 16384 || h > 16384) throw UsageError("--size " + text + ": each side must be 1 to 16384 pixels");
+  if (w != std::floor(w) || h != std::floor(h))
+    throw UsageError("--size takes WIDTHxHEIGHT in whole pixels, like --size 800x600 (got '" + text + "')");
+  if (std::optional<std::string> problem = pl::imageSizeProblem(uint64_t(w), uint64_t(h)))
+    throw UsageError("--size " + *problem);
   return {uint32_t(w), uint32_t(h)};
 }
 
@@ -126,6 +133,11 @@ void checkArgs(RenderArgs& a) {
     }
   }
   if (a.files.size() > 2) throw UsageError("give at most two shader files (vertex, then fragment), or one scene file");
+  for (const std::string& file : a.files)
+    if (const char* stage = unsupportedStageOf(file)) throw UsageError(unsupportedStageMessage(file, stage));
+  if (a.files.empty() && !a.images.empty())
+    throw UsageError(a.images[0] + ": an image binds a sampler of the shaders; give the shaders first (pipette render "
+                     "SHADER.frag " + a.images[0] + ")");
 }
 
 // One --texture option word: a filter, a wrap mode, srgb, or border=R:G:B:A.
@@ -237,9 +249,37 @@ std::optional<pl::Scene> buildScene(const RenderArgs& a) {
   return scene;
 }
 
+// Every file the render reads: the command line's and, for a scene, the files it names.
+std::vector<std::string> inputFiles(const RenderArgs& a, const pl::Scene& scene, const std::vector<pl::TextureSpec>& textures) {
+  std::vector<std::string> inputs = a.positional;
+  inputs.push_back(a.meshName);
+  auto addTextures = [&](const std::vector<pl::TextureSpec>& specs) {
+    for (const pl::TextureSpec& t : specs) inputs.push_back(t.source);
+  };
+  addTextures(textures);
+  addTextures(scene.textures);
+  for (const pl::SceneObject& o : scene.objects) {
+    inputs.insert(inputs.end(), {o.vertex.path, o.fragment.path, o.mesh.objPath});
+    addTextures(o.textures);
+  }
+  return inputs;
+}
+
+// The image and the views asked for, each checked before anything is rendered.
+std::string checkOutputs(const RenderArgs& a, const std::vector<std::string>& inputs) {
+  std::string output = !a.output.empty() ? a.output : a.files.empty() ? "pipette-demo.png" : "pipette-render.png";
+  std::vector<std::string> taken;
+  checkOutputPath(output, a.output.empty() ? "the default output" : "-o", OutputKind::Png, inputs, taken, a.force);
+  const std::pair<const std::string&, const char*> views[] = {
+      {a.depthPath, "--dump-depth"}, {a.wireframePath, "--dump-wireframe"}, {a.overdrawPath, "--dump-overdraw"}};
+  for (const auto& [path, option] : views)
+    if (!path.empty()) checkOutputPath(path, option, OutputKind::Png, inputs, taken, a.force);
+  return output;
+}
+
 bool writeImages(const RenderArgs& a, const std::string& output, const pl::SceneImages& images, double seconds) {
   try {
-    pl::writePng(output, images.image->colorTarget(0));
+    writeReplacing(output, [&](const std::string& file) { pl::writePng(file, images.image->colorTarget(0)); });
     std::printf("wrote %s (%ux%u; %llu triangles, %llu fragments shaded, %.2f s)\n", output.c_str(),
                 images.image->width(), images.image->height(), (unsigned long long)images.stats.trianglesRasterized,
                 (unsigned long long)images.stats.fragmentsShaded, seconds);
@@ -247,18 +287,20 @@ bool writeImages(const RenderArgs& a, const std::string& output, const pl::Scene
       std::printf("  the same sphere shaded flat (one colour per triangle), Gouraud (lighting per vertex) and Phong\n"
                   "  (lighting per pixel), with shaders/examples/{flat,gouraud,phong}.{vert,frag}\n");
     if (!a.depthPath.empty()) {
-      pl::writeDepthPng(a.depthPath, images.image->depthBuffer(), 1.0f);
+      writeReplacing(a.depthPath, [&](const std::string& file) { pl::writeDepthPng(file, images.image->depthBuffer(), 1.0f); });
       std::printf("wrote %s (depth: near bright, far dark, background black)\n", a.depthPath.c_str());
     }
     if (!a.wireframePath.empty()) {
-      pl::writePng(a.wireframePath, images.wireframe->colorTarget(0));
+      writeReplacing(a.wireframePath, [&](const std::string& file) { pl::writePng(file, images.wireframe->colorTarget(0)); });
       std::printf("wrote %s (triangle edges over the image)\n", a.wireframePath.c_str());
     }
     if (!a.overdrawPath.empty()) {
-      pl::writePng(a.overdrawPath, pl::overdrawImage(images.overdraw, images.image->width(), images.image->height()));
+      writeReplacing(a.overdrawPath, [&](const std::string& file) {
+        pl::writePng(file, pl::overdrawImage(images.overdraw, images.image->width(), images.image->height()));
+      });
       std::printf("wrote %s (fragments shaded per pixel)\n", a.overdrawPath.c_str());
     }
-  } catch (const pl::ImageIoError& e) {
+  } catch (const std::runtime_error& e) {  // ImageIoError, or the rename
     std::fprintf(stderr, "pipette render: %s\n", e.what());
     return false;
   }
@@ -272,6 +314,7 @@ int runRender(RenderArgs& a) {
   options.textures = buildTextureSpecs(a);
   std::optional<pl::Scene> scene = buildScene(a);
   if (!scene) return 1;
+  const std::string output = checkOutputs(a, inputFiles(a, *scene, options.textures));
   options.threads = a.threads;
   options.optimize = a.optimize;
   options.overrides = a.sets;
@@ -287,7 +330,6 @@ int runRender(RenderArgs& a) {
   auto start = std::chrono::steady_clock::now();
   if (!renderer.render(images, error)) return std::fprintf(stderr, "%s\n", error.c_str()), 1;
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::string output = !a.output.empty() ? a.output : a.files.empty() ? "pipette-demo.png" : "pipette-render.png";
   return writeImages(a, output, images, seconds) ? 0 : 1;
 }
 
@@ -301,8 +343,8 @@ Command addRenderCommand(CLI::App& app) {
             "instruction budget, an unwritable file), 2 on a bad command line.");
   c->add_option("FILE", a->positional, "shaders or a scene file, then images and an .obj mesh")->type_name("");
   c->add_option("-o,--output", a->output,
-                "the image to write (default pipette-demo.png for the demo, else\npipette-render.png); an existing file "
-                "is replaced")
+                "the image to write (default pipette-demo.png for the demo, else\npipette-render.png); an existing PNG "
+                "is replaced, any other file only with --force")
       ->type_name("FILE");
   c->add_option("--mesh", a->meshName, "sphere (default), cube, torus, plane, or FILE.obj")->type_name("M");
   c->add_option("--size", a->sizeText, "image size in pixels (default 800x600; the demo 1200x400)")->type_name("WxH");
@@ -326,6 +368,7 @@ Command addRenderCommand(CLI::App& app) {
       ->type_name("FILE");
   c->add_option("--dump-overdraw", a->overdrawPath, "fragments shaded per pixel as a heat map with a legend")
       ->type_name("FILE");
+  c->add_flag("--force", a->force, "replace output files even when they are not PNG images");
   c->add_flag("--optimize", a->optimize, "run spirv-opt on the shaders first (faster, same picture)");
   c->add_flag("--list-uniforms", a->listUniforms, "the uniforms and attributes pipette feeds, and exit");
   return {c, [a] { return runRender(*a); }};

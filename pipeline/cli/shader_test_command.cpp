@@ -15,6 +15,7 @@
 
 #include "pipeline/assets/image_io.hpp"
 #include "pipeline/cli/commands.hpp"
+#include "pipeline/cli/output_file.hpp"
 #include "pipeline/shader_test/expectations.hpp"
 #include "pipeline/shader_test/shader_test_runner.hpp"
 
@@ -34,7 +35,7 @@ constexpr const char* kDescription =
 struct Options {
   std::vector<std::string> files, lists;
   std::string jobsText, piglitRoot, results, dumpDir, expect;
-  bool verbose = false;
+  bool verbose = false, force = false;
   unsigned jobs = 0;
 };
 
@@ -60,6 +61,12 @@ void checkOptions(Options& o) {
   for (const std::string& list : o.lists)
     if (!readList(list, o.files)) throw UsageError("cannot read list '" + list + "'");
   if (o.files.empty()) throw UsageError("give .shader_test files, or --list FILE");
+  if (!o.results.empty()) {
+    std::vector<std::string> inputs = o.files, taken;
+    inputs.insert(inputs.end(), o.lists.begin(), o.lists.end());
+    inputs.push_back(o.expect);
+    checkOutputPath(o.results, "--results", OutputKind::TextTable, inputs, taken, o.force);
+  }
 }
 
 std::string resolve(const Options& o, const std::string& path) {
@@ -80,7 +87,8 @@ void dumpImage(const Options& o, const std::string& path, const st::TestResult& 
     if (c == '/' || c == '\\') c = '_';
   if (name.ends_with(".shader_test")) name.resize(name.size() - 12);
   try {
-    pipeline::writePng((fs::path(o.dumpDir) / (name + ".png")).string(), r.framebuffer->colorTarget(0));
+    writeReplacing((fs::path(o.dumpDir) / (name + ".png")).string(),
+                   [&](const std::string& file) { pipeline::writePng(file, r.framebuffer->colorTarget(0)); });
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pipette shader-test: %s\n", e.what());
   }
@@ -124,13 +132,19 @@ std::vector<st::TestResult> runFiles(const Options& o) {
 }
 
 bool writeResults(const Options& o, const std::vector<st::TestResult>& results) {
-  std::ofstream out(o.results);
-  if (!out) return false;
-  for (size_t i = 0; i < results.size(); ++i) {
-    char seconds[32];
-    std::snprintf(seconds, sizeof seconds, "%.3f", results[i].seconds);
-    out << o.files[i] << '\t' << st::statusName(results[i].status) << '\t' << seconds << '\t'
-        << oneLine(results[i].message) << '\n';
+  try {
+    writeReplacing(o.results, [&](const std::string& file) {
+      std::ofstream out(file);
+      for (size_t i = 0; i < results.size(); ++i) {
+        char seconds[32];
+        std::snprintf(seconds, sizeof seconds, "%.3f", results[i].seconds);
+        out << o.files[i] << '\t' << st::statusName(results[i].status) << '\t' << seconds << '\t'
+            << oneLine(results[i].message) << '\n';
+      }
+      if (!out.flush()) throw std::runtime_error(o.results + ": cannot write the file");
+    });
+  } catch (const std::runtime_error&) {
+    return false;
   }
   return true;
 }
@@ -183,6 +197,7 @@ Command addShaderTestCommand(CLI::App& app) {
                 "compare with an expectations list (path<TAB>result<TAB>reason per\nexpected non-pass); exit 1 only on "
                 "unexpected results, passes too")
       ->type_name("FILE");
+  c->add_flag("--force", o->force, "let --results replace a file that is not a .tsv, .txt or .csv table");
   c->add_flag("-v,--verbose", o->verbose, "print every result and the compiler output of failures");
   return {c, [o] { return runShaderTest(*o); }};
 }

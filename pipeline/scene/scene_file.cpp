@@ -4,6 +4,7 @@
 #include "pipeline/scene/scene_file.hpp"
 
 #include "pipeline/assets/procedural_textures.hpp"
+#include "pipeline/image_limits.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -44,7 +45,11 @@ class Reader {
   }
 
   double number(const toml::node& n, const std::string& what) const {
-    if (auto v = n.value<double>(); v && (n.is_integer() || n.is_floating_point())) return *v;
+    if (auto v = n.value<double>(); v && (n.is_integer() || n.is_floating_point())) {
+      // TOML has nan and inf; no scene value means either, and a float must hold it.
+      if (!std::isfinite(float(*v))) fail(n, what + " must be a finite number (not nan, inf, or beyond a float's range)");
+      return *v;
+    }
     fail(n, what + " must be a number");
   }
 
@@ -114,6 +119,7 @@ void flattenUniform(const Reader& r, const toml::node& n, UniformSetting& s, con
     s.values.push_back(double(*n.value<int64_t>()));
   } else if (n.is_floating_point()) {
     double v = *n.value<double>();
+    if (!std::isfinite(float(v))) r.fail(n, what + " must be finite (not nan, inf, or beyond a float's range)");
     s.values.push_back(v);
     s.allIntegers = s.allIntegers && v == std::floor(v);  // 2.0 may set an int
   } else {
@@ -195,6 +201,8 @@ void readOutput(const Reader& r, const toml::table& t, Scene& scene) {
     std::vector<float> v = r.numbers(*n, "size", 2, 2);
     if (v[0] < 1 || v[1] < 1 || v[0] > 16384 || v[1] > 16384 || v[0] != float(int(v[0])) || v[1] != float(int(v[1])))
       r.fail(*n, "size must be two whole numbers of pixels between 1 and 16384, like [800, 600]");
+    if (std::optional<std::string> problem = imageSizeProblem(uint64_t(v[0]), uint64_t(v[1])))
+      r.fail(*n, "size " + *problem);
     scene.width = uint32_t(v[0]), scene.height = uint32_t(v[1]);
   }
   if (const toml::node* n = t.get("background")) scene.background = r.colour(*n, "background");

@@ -56,6 +56,11 @@ std::optional<fe::ShaderSource> readShader(const ShaderRef& ref, fe::ShaderStage
   if (!in || in.bad()) {
     diagnostics.push_back(errorAt(ref.path, 0, std::string("cannot read the ") + fe::stageName(stage) +
                                                    " shader (does the file exist, and may you read it?)"));
+    if (!object.file.empty()) {  // a scene file's object: where the path was written
+      fe::Diagnostic note = errorAt(object.file, object.line, "object '" + object.name + "' names it here");
+      note.severity = fe::Severity::Note;
+      diagnostics.push_back(note);
+    }
     return std::nullopt;
   }
   return fe::ShaderSource{ref.path, text.str(), stage};

@@ -1,8 +1,12 @@
 // Section splitting and [require] / [vertex data] parsing of piglit .shader_test files.
 #include "pipeline/shader_test/shader_test_file.hpp"
 
+#include <charconv>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "pipeline/image_limits.hpp"
 
 namespace pipette::shader_test {
 
@@ -13,6 +17,24 @@ std::string trim(const std::string& s) {
   if (b == std::string::npos) return "";
   size_t e = s.find_last_not_of(" \t\r");
   return s.substr(b, e - b + 1);
+}
+
+// "SIZE W H": two whole numbers within Pipette's image limits, checked before the window is
+// allocated (an absurd SIZE is an error naming the limit, not an allocation failure).
+std::optional<std::string> sizeLineProblem(const std::string& line) {
+  std::istringstream in(line);
+  std::string keyword, words[3];
+  in >> keyword >> words[0] >> words[1] >> words[2];
+  uint64_t side[2] = {0, 0};
+  for (int i = 0; i < 2; ++i) {
+    const std::string& w = words[i];
+    auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), side[i]);
+    if (w.empty() || ec != std::errc() || end != w.data() + w.size())
+      return "SIZE takes a width and a height in pixels, like SIZE 250 250 (got '" + line + "')";
+  }
+  if (!words[2].empty()) return "SIZE takes a width and a height, nothing more (got '" + line + "')";
+  if (auto problem = pipeline::imageSizeProblem(side[0], side[1])) return "SIZE " + *problem;
+  return std::nullopt;
 }
 
 std::optional<Requirement> parseRequirement(const std::string& line, int number) {
@@ -74,7 +96,11 @@ std::optional<ParseError> parseVertexHeader(const std::string& line, int number,
       c.type = column.substr(a + 1, b - a - 1);
       std::string count = column.substr(b + 1);
       // Either a count or a GLSL type name (vec4): take the trailing digit for vecN.
-      if (!count.empty() && std::isdigit(static_cast<unsigned char>(count[0]))) c.components = std::stoi(count);
+      if (!count.empty() && std::isdigit(static_cast<unsigned char>(count[0]))) {
+        auto [end, ec] = std::from_chars(count.data(), count.data() + count.size(), c.components);
+        if (ec != std::errc() || c.components < 1 || c.components > 16)
+          return ParseError{path, number, "vertex data column '" + column + "': the count must be 1 to 16"};
+      }
       else if (!count.empty() && std::isdigit(static_cast<unsigned char>(count.back()))) c.components = count.back() - '0';
     } else {
       c.type = rest;
@@ -175,6 +201,8 @@ ParseResult parseShaderTest(const std::string& path, const std::string& text) {
         break;
       case Section::Require:
         if (line.empty() || line[0] == '#') break;
+        if (line.starts_with("SIZE"))
+          if (auto problem = sizeLineProblem(line)) return fail(number, *problem);
         if (auto r = parseRequirement(line, number)) file.requirements.push_back(*r);
         break;
       case Section::VertexData: {
@@ -204,19 +232,27 @@ ParseResult parseShaderTest(const std::string& path, const std::string& text) {
         file.commands.push_back(c);
         break;
       }
+      case Section::None:
+        // Only comments may come before the first section: anything else means this is not
+        // a .shader_test file (a shader, an image given by mistake).
+        if (!line.empty() && line[0] != '#')
+          return fail(number, "'" + line.substr(0, 40) + "' before the first [section]; is this a .shader_test file?");
+        break;
       default:
         break;
     }
   }
+  if (section == Section::None) return fail(number, "no [require], shader or [test] section: not a .shader_test file");
   result.file = std::move(file);
   return result;
 }
 
 ParseResult readShaderTest(const std::string& path) {
+  std::error_code ec;
   std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  if (!in || std::filesystem::is_directory(path, ec)) {
     ParseResult r;
-    r.error = ParseError{path, 0, "cannot open the file"};
+    r.error = ParseError{path, 0, std::filesystem::is_directory(path, ec) ? "is a directory, not a .shader_test file" : "cannot open the file"};
     return r;
   }
   std::stringstream buffer;

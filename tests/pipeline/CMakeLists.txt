@@ -12,6 +12,8 @@ pipette_add_test(pipeline_texture_test SOURCES texture_test.cpp LIBS pipette_pip
 pipette_add_test(pipeline_renderer_test SOURCES renderer_test.cpp LIBS pipette_pipeline pipette_assets)
 pipette_add_test(pipeline_renderer_texturing_test SOURCES renderer_texturing_test.cpp LIBS pipette_pipeline)
 
+# Malformed SPIR-V (tests/inputs/hostile/*.spv) through the C++ API: the file check and the decoder.
+pipette_add_test(pipeline_malformed_spirv_test SOURCES malformed_spirv_test.cpp LIBS pipette_pipeline)
 add_subdirectory(assets)
 add_subdirectory(scene)
 add_subdirectory(shader_test)
