@@ -232,16 +232,11 @@ ParseResult parseShaderTest(const std::string& path, const std::string& text) {
         file.commands.push_back(c);
         break;
       }
-      case Section::None:
-        // Only comments may come before the first section: anything else means this is not
-        // a .shader_test file (a shader, an image given by mistake).
-        if (!line.empty() && line[0] != '#')
-          return fail(number, "'" + line.substr(0, 40) + "' before the first [section]; is this a .shader_test file?");
-        break;
-      default:
+      default:  // piglit allows any text before the first section (// and /* */ comments too)
         break;
     }
   }
+  // No section at all: a shader, an image or an empty file given by mistake.
   if (section == Section::None) return fail(number, "no [require], shader or [test] section: not a .shader_test file");
   result.file = std::move(file);
   return result;
