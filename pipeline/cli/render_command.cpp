@@ -13,6 +13,7 @@
 
 #include "pipeline/assets/image_io.hpp"
 #include "pipeline/cli/commands.hpp"
+#include "pipeline/cli/output_file.hpp"
 #include "pipeline/cli/render_options.hpp"
 #include "pipeline/scene/picture_warnings.hpp"
 #include "pipeline/scene/scene_renderer.hpp"
@@ -39,7 +40,7 @@ constexpr const char* kDescription =
 // (render_options.hpp).
 struct RenderArgs : RenderInputs {
   std::string output, depthPath, wireframePath, overdrawPath;
-  bool optimize = false, listUniforms = false;
+  bool optimize = false, listUniforms = false, force = false;
 };
 
 void listUniforms() {
@@ -83,9 +84,37 @@ std::string debugCommandFor(const RenderArgs& a) {
   return command;
 }
 
+// Every file the render reads: the command line's and, for a scene, the files it names.
+std::vector<std::string> inputFiles(const RenderArgs& a, const pl::Scene& scene, const std::vector<pl::TextureSpec>& textures) {
+  std::vector<std::string> inputs = a.positional;
+  inputs.push_back(a.meshName);
+  auto addTextures = [&](const std::vector<pl::TextureSpec>& specs) {
+    for (const pl::TextureSpec& t : specs) inputs.push_back(t.source);
+  };
+  addTextures(textures);
+  addTextures(scene.textures);
+  for (const pl::SceneObject& o : scene.objects) {
+    inputs.insert(inputs.end(), {o.vertex.path, o.fragment.path, o.mesh.objPath});
+    addTextures(o.textures);
+  }
+  return inputs;
+}
+
+// The image and the views asked for, each checked before anything is rendered.
+std::string checkOutputs(const RenderArgs& a, const std::vector<std::string>& inputs) {
+  std::string output = !a.output.empty() ? a.output : a.files.empty() ? "pipette-demo.png" : "pipette-render.png";
+  std::vector<std::string> taken;
+  checkOutputPath(output, a.output.empty() ? "the default output" : "-o", OutputKind::Png, inputs, taken, a.force);
+  const std::pair<const std::string&, const char*> views[] = {
+      {a.depthPath, "--dump-depth"}, {a.wireframePath, "--dump-wireframe"}, {a.overdrawPath, "--dump-overdraw"}};
+  for (const auto& [path, option] : views)
+    if (!path.empty()) checkOutputPath(path, option, OutputKind::Png, inputs, taken, a.force);
+  return output;
+}
+
 bool writeImages(const RenderArgs& a, const std::string& output, const pl::SceneImages& images, double seconds) {
   try {
-    pl::writePng(output, images.image->colorTarget(0));
+    writeReplacing(output, [&](const std::string& file) { pl::writePng(file, images.image->colorTarget(0)); });
     std::printf("wrote %s (%ux%u; %llu triangles, %llu fragments shaded, %.2f s)\n", output.c_str(),
                 images.image->width(), images.image->height(), (unsigned long long)images.stats.trianglesRasterized,
                 (unsigned long long)images.stats.fragmentsShaded, seconds);
@@ -93,18 +122,20 @@ bool writeImages(const RenderArgs& a, const std::string& output, const pl::Scene
       std::printf("  the same sphere shaded flat (one colour per triangle), Gouraud (lighting per vertex) and Phong\n"
                   "  (lighting per pixel), with shaders/examples/{flat,gouraud,phong}.{vert,frag}\n");
     if (!a.depthPath.empty()) {
-      pl::writeDepthPng(a.depthPath, images.image->depthBuffer(), 1.0f);
+      writeReplacing(a.depthPath, [&](const std::string& file) { pl::writeDepthPng(file, images.image->depthBuffer(), 1.0f); });
       std::printf("wrote %s (depth: near bright, far dark, background black)\n", a.depthPath.c_str());
     }
     if (!a.wireframePath.empty()) {
-      pl::writePng(a.wireframePath, images.wireframe->colorTarget(0));
+      writeReplacing(a.wireframePath, [&](const std::string& file) { pl::writePng(file, images.wireframe->colorTarget(0)); });
       std::printf("wrote %s (triangle edges over the image)\n", a.wireframePath.c_str());
     }
     if (!a.overdrawPath.empty()) {
-      pl::writePng(a.overdrawPath, pl::overdrawImage(images.overdraw, images.image->width(), images.image->height()));
+      writeReplacing(a.overdrawPath, [&](const std::string& file) {
+        pl::writePng(file, pl::overdrawImage(images.overdraw, images.image->width(), images.image->height()));
+      });
       std::printf("wrote %s (fragments shaded per pixel)\n", a.overdrawPath.c_str());
     }
-  } catch (const pl::ImageIoError& e) {
+  } catch (const std::runtime_error& e) {  // ImageIoError, or the rename
     std::fprintf(stderr, "pipette render: %s\n", e.what());
     return false;
   }
@@ -117,6 +148,7 @@ int runRender(RenderArgs& a) {
   pl::SceneRenderOptions options = renderOptionsFor(a);
   std::optional<pl::Scene> scene = buildScene(a);
   if (!scene) return 1;
+  const std::string output = checkOutputs(a, inputFiles(a, *scene, options.textures));
   options.optimize = a.optimize;
   options.wireframe = !a.wireframePath.empty();
   options.overdraw = !a.overdrawPath.empty();
@@ -133,7 +165,6 @@ int runRender(RenderArgs& a) {
   std::fputs(fe::formatDiagnostics(pl::pictureWarnings(renderer.drawnObjects(images), images.image->height(),
                                                        debugCommandFor(a))).c_str(),
              stderr);
-  std::string output = !a.output.empty() ? a.output : a.files.empty() ? "pipette-demo.png" : "pipette-render.png";
   return writeImages(a, output, images, seconds) ? 0 : 1;
 }
 
@@ -147,8 +178,8 @@ Command addRenderCommand(CLI::App& app) {
             "instruction budget, an unwritable file), 2 on a bad command line.");
   addRenderFileOption(*c, *a);
   c->add_option("-o,--output", a->output,
-                "the image to write (default pipette-demo.png for the demo, else\npipette-render.png); an existing file "
-                "is replaced")
+                "the image to write (default pipette-demo.png for the demo, else\npipette-render.png); an existing PNG "
+                "is replaced, any other file only with --force")
       ->type_name("FILE");
   addRenderInputOptions(*c, *a);
   c->add_option("--dump-depth", a->depthPath, "the depth buffer as a grey image (near bright, far dark)")->type_name("FILE");
@@ -156,6 +187,7 @@ Command addRenderCommand(CLI::App& app) {
       ->type_name("FILE");
   c->add_option("--dump-overdraw", a->overdrawPath, "fragments shaded per pixel as a heat map with a legend")
       ->type_name("FILE");
+  c->add_flag("--force", a->force, "replace output files even when they are not PNG images");
   c->add_flag("--optimize", a->optimize, "run spirv-opt on the shaders first (faster, same picture)");
   c->add_flag("--list-uniforms", a->listUniforms, "the uniforms and attributes pipette feeds, and exit");
   return {c, [a] { return runRender(*a); }};

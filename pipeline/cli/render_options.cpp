@@ -3,6 +3,7 @@
 #include "pipeline/cli/render_options.hpp"
 
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include "frontend/shader_source.hpp"
 #include "frontend/stage_from_text.hpp"
 #include "pipeline/cli/commands.hpp"
+#include "pipeline/image_limits.hpp"
 #include "pipeline/scene/demo.hpp"
 #include "pipeline/scene/scene_file.hpp"
 #include "pipeline/scene/scene_presets.hpp"
@@ -74,10 +76,14 @@ std::optional<fe::ShaderStage> stageOfFile(const std::string& path) {
 std::pair<uint32_t, uint32_t> parseSize(const std::string& text) {
   size_t x = text.find_first_of("xX");
   double w = 0, h = 0;
-  if (x == std::string::npos || !parseNumber(text.substr(0, x), w) || !parseNumber(text.substr(x + 1), h) ||
-      w != double(int64_t(w)) || h != double(int64_t(h)))
+  if (x == std::string::npos || !parseNumber(text.substr(0, x), w) || !parseNumber(text.substr(x + 1), h))
     throw UsageError("--size takes WIDTHxHEIGHT in pixels, like --size 800x600 (got '" + text + "')");
+  // The range first: only then may the sides be cast to integers to see that they are whole.
   if (w < 1 || h < 1 || w > 16384 || h > 16384) throw UsageError("--size " + text + ": each side must be 1 to 16384 pixels");
+  if (w != std::floor(w) || h != std::floor(h))
+    throw UsageError("--size takes WIDTHxHEIGHT in whole pixels, like --size 800x600 (got '" + text + "')");
+  if (std::optional<std::string> problem = pl::imageSizeProblem(uint64_t(w), uint64_t(h)))
+    throw UsageError("--size " + *problem);
   return {uint32_t(w), uint32_t(h)};
 }
 
@@ -149,6 +155,11 @@ void checkRenderInputs(RenderInputs& a) {
     }
   }
   if (a.files.size() > 2) throw UsageError("give at most two shader files (vertex, then fragment), or one scene file");
+  for (const std::string& file : a.files)
+    if (const char* stage = unsupportedStageOf(file)) throw UsageError(unsupportedStageMessage(file, stage));
+  if (a.files.empty() && !a.images.empty())
+    throw UsageError(a.images[0] + ": an image binds a sampler of the shaders; give the shaders first (pipette " +
+                     a.command + " SHADER.frag " + a.images[0] + ")");
 }
 
 // --texture NAME=IMAGE[,OPTION...] and the positional images (u_tex0.., iChannel0..3), with
