@@ -1,5 +1,7 @@
-// Counting what a stage uses against real GPUs' limits (implementation_limits.hpp). GPUs count
-// varyings in whole vec4 slots, so a vec3 varying costs 4 components; uniforms in the default
+// Counting what a stage uses against real GPUs' limits (implementation_limits.hpp). Varyings
+// cost their own components: GLSL's packing rules let drivers put a vec3 and a float into one
+// vec4 slot (Mesa does; piglit's varying-packing tests rely on it), so rounding each varying up
+// to a vec4 would refuse what every driver accepts; uniforms in the default
 // block cost their components (a mat4 16); samplers one unit each element.
 #include "frontend/implementation_limits.hpp"
 
@@ -13,7 +15,7 @@ int varyingComponents(const Reflection& r, ShaderStage stage) {
   const std::vector<StageVariable>& interface = stage == ShaderStage::Fragment ? r.inputs : r.outputs;
   int components = 0;
   for (const StageVariable& v : interface)
-    if (v.builtIn.empty() && v.location >= 0) components += 4 * std::max(v.locationCount, 1);
+    if (v.builtIn.empty() && v.location >= 0) components += v.componentCount * std::max(v.locationCount, 1);
   return components;
 }
 
@@ -52,7 +54,7 @@ void check(std::vector<Diagnostic>& out, const std::string& path, const Implemen
 std::vector<Diagnostic> checkImplementationLimits(const Reflection& reflection, ShaderStage stage, const std::string& path) {
   std::vector<Diagnostic> out;
   check(out, path, kVaryingComponents, varyingComponents(reflection, stage),
-        "varying components (each varying rounded up to a vec4)");
+        "varying components");
   check(out, path, kUniformComponents, defaultBlockComponents(reflection), "uniform components outside uniform blocks");
   check(out, path, kTextureUnits, samplerUnits(reflection), "texture units (samplers)");
   return out;

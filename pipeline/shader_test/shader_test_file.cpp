@@ -190,6 +190,7 @@ ParseResult parseShaderTest(const std::string& path, const std::string& text) {
   ShaderSection* shader = nullptr;
   bool headerSeen = false;
   int fileSectionLine = 0;  // the [... shader file] header whose file name is still to come
+  bool textBeforeSections = false;  // other than comments
   auto fail = [&](int line, std::string message) {
     result.error = ParseError{path, line, std::move(message)};
     return result;
@@ -271,12 +272,15 @@ ParseResult parseShaderTest(const std::string& path, const std::string& text) {
         break;
       }
       default:  // piglit allows any text before the first section (// and /* */ comments too)
+        textBeforeSections = textBeforeSections || (!line.empty() && line[0] != '#' && !line.starts_with("//"));
         break;
     }
   }
   if (fileSectionLine) return fail(fileSectionLine, "[" + file.shaders.back().kind + "] names no file");
-  // No section at all: a shader, an image or an empty file given by mistake.
-  if (section == Section::None) return fail(number, "no [require], shader or [test] section: not a .shader_test file");
+  // No section at all, yet some text: a shader or an image given by mistake. (A file of
+  // comments alone is one with nothing to run, which the runner reports.)
+  if (section == Section::None && textBeforeSections)
+    return fail(number, "no [require], shader or [test] section: not a .shader_test file");
   result.file = std::move(file);
   return result;
 }

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -111,12 +112,14 @@ TestResult runShaderTestText(const std::string& path, const std::string& text, c
 }
 
 TestResult runShaderTestFile(const std::string& path, const RunOptions& options) {
+  std::error_code ec;
+  const bool directory = std::filesystem::is_directory(path, ec);  // opens, and reads as empty
   std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  if (!in || directory) {
     TestResult r;
     r.path = path;
     r.status = TestStatus::Error;
-    r.message = path + ": cannot open the file";
+    r.message = path + (directory ? ": is a folder, not a .shader_test file" : ": cannot open the file");
     return r;
   }
   std::stringstream buffer;

@@ -73,10 +73,10 @@ TEST(Errors, AbsurdSizesAreRefusedWithTheLimitBeforeAllocating) {
   expectError("render" + kTextured + kCorpus + "huge_dimensions.jpg", 1,
               "huge_dimensions.jpg: cannot decode JPEG (the header claims 65500x65500");
   expectError("shader-test " + kCorpus + "absurd_size.shader_test", 1,
-              "absurd_size.shader_test:3: error: SIZE 1000000x1000000: each side must be 1 to 16384 pixels");
+              "absurd_size.shader_test:3: SIZE 1000000x1000000: each side must be 1 to 16384 pixels");
   expectError("shader-test " + kCorpus + "large_size.shader_test", 1,
               "SIZE 16384x16384 is 268435456 pixels; Pipette's limit is 67108864 (8192x8192)");
-  expectError("shader-test " + kCorpus + "bad_size.shader_test", 1, "bad_size.shader_test:3: error: SIZE takes a width and a height");
+  expectError("shader-test " + kCorpus + "bad_size.shader_test", 1, "bad_size.shader_test:3: SIZE takes a width and a height");
   expectError("render " + kCorpus + "absurd_size.toml", 1, "absurd_size.toml:2:8: error: size 16384x16384 is 268435456 pixels");
   expectError("render --size 10000x10000" + kLambert, 2, "--size 10000x10000 is 100000000 pixels; Pipette's limit is 67108864");
   expectError("compile " + kCorpus + "huge_local_array.frag", 1, "a type of 100000000 components is too large to run");
@@ -84,14 +84,13 @@ TEST(Errors, AbsurdSizesAreRefusedWithTheLimitBeforeAllocating) {
 
 TEST(Errors, GpuImplementationLimitsWarnOrRefuse) {
   expectError("compile " + kCorpus + "too_many_varyings.frag", 1,
-              "too_many_varyings.frag: error: the shader uses 132 varying components (each varying rounded up to a vec4); "
+              "too_many_varyings.frag: error: the shader uses 132 varying components; "
               "no desktop GPU offers more than 128");
   expectError("compile " + kCorpus + "too_many_samplers.frag", 1, "uses 40 texture units (samplers); no desktop GPU offers more than 32");
   expectError("compile " + kCorpus + "too_many_uniforms.frag", 1, "uses 16400 uniform components outside uniform blocks");
   CliRun warned = runPipette("compile " + kCorpus + "valid/many_varyings.frag");
   EXPECT_EQ(warned.status, 0) << warned.out;
-  EXPECT_NE(warned.out.find("many_varyings.frag: warning: the shader uses 64 varying components (each varying rounded up to a "
-                            "vec4); OpenGL guarantees only 60 (GL_MAX_VARYING_COMPONENTS)"),
+  EXPECT_NE(warned.out.find("many_varyings.frag: warning: the shader uses 64 varying components; OpenGL guarantees only 60 (GL_MAX_VARYING_COMPONENTS)"),
             std::string::npos)
       << warned.out;
 }
@@ -129,7 +128,7 @@ TEST(Errors, MalformedSceneAndAssignmentFilesNameLineAndColumn) {
 }
 
 TEST(Errors, MalformedShaderTestsNameTheLine) {
-  expectError("shader-test " + kCorpus + "bad_probe.shader_test", 1, "bad_probe.shader_test:11: error: expected a number, found 'one'");
+  expectError("shader-test " + kCorpus + "bad_probe.shader_test", 1, "bad_probe.shader_test:11: expected a number, found 'one'");
 }
 
 TEST(Errors, MalformedSpirvThroughCompile) {
@@ -167,7 +166,7 @@ TEST(Errors, MissingPathsAndDirectories) {
   expectError("compile no_such_shader.frag", 1, "no_such_shader.frag: error: cannot read the file");
   expectError("compile --spirv " + kCorpus, 1, "hostile/: error: cannot read the file");
   expectError("render" + kLambert + " --mesh " + kCorpus, 2, "--mesh takes sphere, cube, torus, plane or a FILE.obj (got 'tests/inputs/hostile/')");
-  expectError("shader-test " + kCorpus, 1, "hostile/:0: error: no [require], shader or [test] section: not a .shader_test file");
+  expectError("shader-test " + kCorpus, 1, "hostile/: is a folder, not a .shader_test file");
 }
 
 TEST(Errors, OutputsNeverReplaceInputsOrOtherKindsOfFile) {
