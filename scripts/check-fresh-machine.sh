@@ -128,6 +128,17 @@ cp -a "$shared/conformance" "$root/work/shared/"
 say "cloned ${commit:0:10} to /work/pipette in the root, with /work/shared/conformance beside it"
 
 cp -L /etc/resolv.conf "$root/etc/resolv.conf"  # apt inside the root needs the host's DNS
+# A network that inspects TLS signs with its own certificate authority, which the host trusts
+# through a bundle named by NODE_EXTRA_CA_CERTS or SSL_CERT_FILE and a bare root does not; the
+# root gets that bundle (a fresh machine on the same network would be given it too), and npm
+# inside it is pointed at it. Without such a variable nothing changes.
+host_ca="${NODE_EXTRA_CA_CERTS:-${SSL_CERT_FILE:-}}"
+root_ca_env=()
+if [ -n "$host_ca" ] && [ -f "$host_ca" ]; then
+  cp -L "$host_ca" "$root/etc/ssl/host-network-ca.crt"
+  root_ca_env=(NODE_EXTRA_CA_CERTS=/etc/ssl/host-network-ca.crt)
+  say "the host's certificate bundle ($host_ca) is given to the root for npm"
+fi
 mount -t proc proc "$root/proc"
 for fs in sys dev; do
   mount --rbind "/$fs" "$root/$fs"
@@ -135,7 +146,7 @@ for fs in sys dev; do
 done
 
 in_root() {
-  chroot "$root" /usr/bin/env -i HOME=/root USER=root LOGNAME=root TERM=dumb LANG=C.UTF-8 \
+  chroot "$root" /usr/bin/env -i HOME=/root USER=root LOGNAME=root TERM=dumb LANG=C.UTF-8 "${root_ca_env[@]}" \
     PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin "$@"
 }
 in_root getent hosts deb.debian.org > /dev/null ||
