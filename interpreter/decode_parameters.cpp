@@ -16,16 +16,6 @@ namespace pipette::interp {
 
 namespace {
 
-bool readOnlyStorage(uint32_t storageClass) {
-  switch (static_cast<spv::StorageClass>(storageClass)) {
-    case spv::StorageClassInput: case spv::StorageClassUniform:
-    case spv::StorageClassUniformConstant: case spv::StorageClassPushConstant:
-      return true;
-    default:
-      return false;
-  }
-}
-
 // Where a pointer of one function body comes from: a variable of its own (or a read-only
 // global) through constant indices, one of its pointer parameters, or somewhere else.
 struct PointerRoot {

@@ -15,6 +15,17 @@
 
 namespace pipette::interp {
 
+// Memory no instruction can write while a batch runs: stage inputs, uniforms, samplers.
+inline bool readOnlyStorage(uint32_t storageClass) {
+  switch (static_cast<spv::StorageClass>(storageClass)) {
+    case spv::StorageClassInput: case spv::StorageClassUniform:
+    case spv::StorageClassUniformConstant: case spv::StorageClassPushConstant:
+      return true;
+    default:
+      return false;
+  }
+}
+
 // One instruction as it stands in the binary: w[0] is the opcode word, operands follow.
 struct RawInstruction {
   spv::Op op = spv::OpNop;

@@ -62,17 +62,6 @@ void opAccessChain(ExecState& s, const Instruction& in) {
     if (laneIn(s.active, l) || !s.divergent) out[l] = address[l];
 }
 
-// Memory no instruction can write while a batch runs: stage inputs, uniforms, samplers.
-bool readOnlyStorage(uint32_t storageClass) {
-  switch (static_cast<spv::StorageClass>(storageClass)) {
-    case spv::StorageClassInput: case spv::StorageClassUniform:
-    case spv::StorageClassUniformConstant: case spv::StorageClassPushConstant:
-      return true;
-    default:
-      return false;
-  }
-}
-
 void lowerLoad(Decoder& d, const RawInstruction& ri) {
   uint32_t words = d.type(ri.operand(1)).words;
   Module& m = d.module();

@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "pipeline/grader/flip_metric.hpp"
+#include "pipeline/scene/toml_reader.hpp"
 
 namespace pipette::grader {
 
@@ -23,41 +24,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class Reader {
+class Reader : public pipeline::TomlReader<AssignmentError> {
  public:
-  explicit Reader(std::string path) : path_(std::move(path)), dir_(fs::path(path_).parent_path()) {}
-
-  [[noreturn]] void fail(const toml::node& at, const std::string& message) const { fail(at.source(), message); }
-  [[noreturn]] void fail(const toml::source_region& r, const std::string& message) const {
-    throw AssignmentError(path_, int(r.begin.line), int(r.begin.column), message);
-  }
-
-  void checkKeys(const toml::table& t, std::initializer_list<std::string_view> known, const std::string& where) const {
-    for (auto&& [key, node] : t) {
-      bool ok = false;
-      for (std::string_view k : known) ok = ok || key.str() == k;
-      if (ok) continue;
-      std::string list;
-      for (std::string_view k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-      fail(key.source(), "unknown key '" + std::string(key.str()) + "' in " + where + " (it takes: " + list + ")");
-    }
-  }
+  using TomlReader::TomlReader;
 
   double number(const toml::node& n, const std::string& what, double min, double max) const {
     auto v = n.value<double>();
     if (!v || !(n.is_integer() || n.is_floating_point())) fail(n, what + " must be a number");
     if (!(*v >= min && *v <= max)) fail(n, what + " must be from " + format(min) + " to " + format(max));
     return *v;
-  }
-
-  bool boolean(const toml::node& n, const std::string& what) const {
-    if (auto v = n.value<bool>(); v && n.is_boolean()) return *v;
-    fail(n, what + " must be true or false");
-  }
-
-  std::string string(const toml::node& n, const std::string& what) const {
-    if (auto v = n.value<std::string>(); v && n.is_string()) return *v;
-    fail(n, what + " must be a string (in double quotes)");
   }
 
   std::vector<std::string> strings(const toml::node& n, const std::string& what) const {
@@ -71,15 +46,14 @@ class Reader {
   // A path relative to the assignment file that must exist (as a file, or a folder).
   std::string existingPath(const toml::node& n, const std::string& what, bool folder) const {
     std::string p = string(n, what);
-    fs::path resolved = fs::path(p).is_absolute() || dir_.empty() ? fs::path(p) : (dir_ / p).lexically_normal();
+    fs::path resolved = fs::path(p).is_absolute() || directory().empty() ? fs::path(p) : (directory() / p).lexically_normal();
     std::error_code ec;
     bool ok = folder ? fs::is_directory(resolved, ec) : fs::is_regular_file(resolved, ec);
     if (!ok) fail(n, what + " '" + p + "' is not " + (folder ? "a folder" : "a file") + " (looked for " + resolved.string() + ")");
     return resolved.string();
   }
 
-  const std::string& path() const { return path_; }
-  std::string dir() const { return dir_.string(); }
+  std::string dir() const { return directory().string(); }
 
  private:
   static std::string format(double v) {
@@ -87,8 +61,6 @@ class Reader {
     s << v;
     return s.str();
   }
-  std::string path_;
-  fs::path dir_;
 };
 
 void readLimits(const Reader& r, const toml::table& t, Limits& limits, const std::string& where) {

@@ -5,6 +5,7 @@
 
 #include "pipeline/assets/procedural_textures.hpp"
 #include "pipeline/image_limits.hpp"
+#include "pipeline/scene/toml_reader.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -23,26 +24,9 @@ SceneError::SceneError(const std::string& file, int line, int column, const std:
 
 namespace {
 
-class Reader {
+class Reader : public TomlReader<SceneError> {
  public:
-  Reader(std::string path) : path_(std::move(path)), dir_(std::filesystem::path(path_).parent_path()) {}
-
-  [[noreturn]] void fail(const toml::node& at, const std::string& message) const { fail(at.source(), message); }
-  [[noreturn]] void fail(const toml::source_region& r, const std::string& message) const {
-    throw SceneError(path_, int(r.begin.line), int(r.begin.column), message);
-  }
-
-  // Every key of `t` must be in `known`.
-  void checkKeys(const toml::table& t, std::initializer_list<std::string_view> known, const std::string& where) const {
-    for (auto&& [key, node] : t) {
-      bool ok = false;
-      for (std::string_view k : known) ok = ok || key.str() == k;
-      if (ok) continue;
-      std::string list;
-      for (std::string_view k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-      fail(key.source(), "unknown key '" + std::string(key.str()) + "' in " + where + " (it takes: " + list + ")");
-    }
-  }
+  using TomlReader::TomlReader;
 
   double number(const toml::node& n, const std::string& what) const {
     if (auto v = n.value<double>(); v && (n.is_integer() || n.is_floating_point())) {
@@ -57,16 +41,6 @@ class Reader {
     double v = number(n, what);
     if (!(v > 0)) fail(n, what + " must be greater than 0");
     return float(v);
-  }
-
-  bool boolean(const toml::node& n, const std::string& what) const {
-    if (auto v = n.value<bool>(); v && n.is_boolean()) return *v;
-    fail(n, what + " must be true or false");
-  }
-
-  std::string string(const toml::node& n, const std::string& what) const {
-    if (auto v = n.value<std::string>(); v && n.is_string()) return *v;
-    fail(n, what + " must be a string (in double quotes)");
   }
 
   // [x, y, z] with `min`..`max` numbers.
@@ -99,15 +73,9 @@ class Reader {
   // Relative to the scene file's directory, as written otherwise.
   std::string resolvePath(const std::string& p) const {
     std::filesystem::path path(p);
-    if (path.is_absolute() || dir_.empty()) return p;
-    return (dir_ / path).lexically_normal().string();
+    if (path.is_absolute() || directory().empty()) return p;
+    return (directory() / path).lexically_normal().string();
   }
-
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-  std::filesystem::path dir_;
 };
 
 void flattenUniform(const Reader& r, const toml::node& n, UniformSetting& s, const std::string& what) {
