@@ -118,12 +118,14 @@ cut -f1 "$work/installed" | sort -u > "$work/installed-names"
 comm -23 "$work/setup" "$work/installed-names" | while read -r p; do
   echo "scripts/setup.sh lists $p, which is not installed here: run bash scripts/setup.sh first" >> "$problems"
 done
+cat "$work/baseline" "$work/setup" | dependency_closure > "$work/allowed"
 # setup.sh installs Debian's npm only when the installed Node.js lacks its own (a NodeSource
-# nodejs brings npm and conflicts with Debian's), so npm counts as set up whenever there are
-# npm projects, without being listed or installed here.
-: > "$work/setup-conditional"
-[ -z "$(bash "$setup_script" --print-npm-projects)" ] || echo npm > "$work/setup-conditional"
-cat "$work/baseline" "$work/setup" "$work/setup-conditional" | dependency_closure > "$work/allowed"
+# nodejs brings npm and conflicts with Debian's), so the package npm itself counts as set up
+# whenever there are npm projects. Only npm: what it depends on (nodejs above all) must be
+# listed, so it is added after the closure.
+if [ -n "$(bash "$setup_script" --print-npm-projects)" ]; then
+  { cat "$work/allowed"; echo npm; } | sort -u > "$work/allowed-npm" && mv "$work/allowed-npm" "$work/allowed"
+fi
 
 # --- the npm projects -----------------------------------------------------------------------
 

@@ -55,13 +55,15 @@ PACKAGES="" NPM="" expect 1 "editors/vscode/package-lock.json: scripts/setup.sh 
   --source "$tree" --npm-only
 PACKAGES="" NPM="editors/vscode tests/dap" expect 1 "runs npm ci in 'tests/dap', which has no package-lock.json" -- \
   --source "$tree" --npm-only
-# Listed, and npm's package on the list: passes where npm is installed; where it is not, the
-# check must say so.
-if npm="$(command -v npm)"; then
-  npm_package="$(dpkg-query -S "$(realpath "$npm")" | sed 's/:.*//')"
-  PACKAGES="" NPM="editors/vscode" expect 1 "$npm_package, which scripts/setup.sh neither installs" -- \
+# Listed, and Node.js's package on the list: passes where npm is installed; where it is not,
+# the check must say so. (npm itself is either part of that package, as a NodeSource nodejs
+# has it, or Debian's npm, which setup.sh installs when Node.js lacks it: either way only the
+# package of node must be listed.)
+if npm="$(command -v npm)" && node="$(command -v node)"; then
+  node_package="$(dpkg-query -S "$(realpath "$node")" | sed 's/:.*//')"
+  PACKAGES="" NPM="editors/vscode" expect 1 "$node_package, which scripts/setup.sh neither installs" -- \
     --source "$tree" --npm-only
-  PACKAGES="$npm_package" NPM="editors/vscode" expect 0 "1 npm lock files" -- --source "$tree" --npm-only
+  PACKAGES="$node_package" NPM="editors/vscode" expect 0 "1 npm lock files" -- --source "$tree" --npm-only
 else
   PACKAGES="" NPM="editors/vscode" expect 1 "npm is not installed" -- --source "$tree" --npm-only
 fi
