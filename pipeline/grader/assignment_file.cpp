@@ -204,12 +204,7 @@ TestSpec readTest(const Reader& r, const toml::table& t, const Assignment& a) {
 }  // namespace
 
 Assignment parseAssignment(std::string_view text, const std::string& path) {
-  toml::table root;
-  try {
-    root = toml::parse(text, path);
-  } catch (const toml::parse_error& e) {
-    throw AssignmentError(path, int(e.source().begin.line), int(e.source().begin.column), std::string(e.description()));
-  }
+  toml::table root = Reader::parse(text, path);
   Reader r(path);
   r.checkKeys(root, {"assignment", "limits", "tests"}, "the assignment file");
   Assignment a;

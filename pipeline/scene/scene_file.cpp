@@ -368,12 +368,7 @@ void readTop(const Reader& r, const toml::table& root, Scene& scene) {
 }  // namespace
 
 Scene parseScene(std::string_view text, const std::string& path) {
-  toml::table root;
-  try {
-    root = toml::parse(text, path);
-  } catch (const toml::parse_error& e) {
-    throw SceneError(path, int(e.source().begin.line), int(e.source().begin.column), std::string(e.description()));
-  }
+  toml::table root = Reader::parse(text, path);
   Reader r(path);
   Scene scene;
   scene.path = path;

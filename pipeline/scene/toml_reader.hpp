@@ -18,6 +18,15 @@ class TomlReader {
  public:
   explicit TomlReader(std::string path) : path_(std::move(path)), dir_(std::filesystem::path(path_).parent_path()) {}
 
+  // The file's text as TOML; a syntax error is an Error at its line and column.
+  static toml::table parse(std::string_view text, const std::string& path) {
+    try {
+      return toml::parse(text, path);
+    } catch (const toml::parse_error& e) {
+      throw Error(path, int(e.source().begin.line), int(e.source().begin.column), std::string(e.description()));
+    }
+  }
+
   [[noreturn]] void fail(const toml::node& at, const std::string& message) const { fail(at.source(), message); }
   [[noreturn]] void fail(const toml::source_region& r, const std::string& message) const {
     throw Error(path_, int(r.begin.line), int(r.begin.column), message);
